@@ -8,7 +8,7 @@
 configure_file(${PROJECT_SOURCE_DIR}/cmake/Version.h.in
                ${CMAKE_CURRENT_BINARY_DIR}/include/rhizo/sdk/Version.h @ONLY)
 
-add_library(rhizo_sdk SHARED src/sdk/Parameters.cpp src/sdk/ConstitutiveModel.cpp)
+add_library(rhizo_sdk SHARED src/sdk/Parameters.cpp src/sdk/ConstitutiveModel.cpp src/sdk/ContactSearch.cpp)
 add_library(rhizo::sdk ALIAS rhizo_sdk)
 set_target_properties(rhizo_sdk PROPERTIES EXPORT_NAME sdk OUTPUT_NAME rhizo_sdk
                       VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})

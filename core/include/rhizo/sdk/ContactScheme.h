@@ -1,16 +1,30 @@
 // Contact scheme plugin interface (discretisation), design §2 kind 3 and §5.
 //
-// A scheme turns two surfaces (or a line and a volume) into contact points.
-// For each point it reports the gap, the local frame, the area it carries,
-// and the nodes and weights its force is spread over, with the derivatives the
-// host needs for the consistent tangent. The host owns the point state, calls
-// the interface law, and assembles. A scheme never knows which law it calls.
+// A scheme turns the two sides of an interface into contact points, one per
+// slave node. For each point it pairs the node with the master side (pair())
+// and reports the point's kinematics (kinematics()): the normal gap g_N, the
+// tangential slip increment dg_T over the step, the local frame, the area the
+// point carries, the nodes its force is spread over, and the exact first and
+// second derivatives of (g_N, dg_T) with respect to those nodes'
+// displacements. The host owns the point state (pairing and law state), calls
+// the interface law, and assembles:
 //
-// Status: the interface is fixed here so that laws and the host can be written
-// against it; the first schemes (nts, nts_stabilised, ntn, line_element) are
-// the subject of the contact issues and may extend it.
+//   lambda = (-p_N, t_T1, t_T2)                    (law tractions, InterfaceLaw.h)
+//   r_e    = A J^T lambda                          (residual, R = f_int - f_ext)
+//   K_e    = A (J^T D J + sum_k lambda_k H_k)      (D_kl = d lambda_k / d q_l)
+//
+// with q = (g_N, dg_T1, dg_T2), J = dq/du and H_k = d^2 q_k / du^2. The
+// contact virtual work per unit area is -p_N dg_N + t_T . d(dg_T) (thesis
+// eq. 2), so this is its exact linearisation. A scheme never knows which law
+// it calls; a law never knows which scheme calls it.
+//
+// Indices: slave nodes are 0..n_slave-1 and master nodes 0..n_master-1, local
+// to the interface (ContactSurfaces); a ContactNode says which side a node is
+// on. Coordinates are always 3 components (z = 0 in 2-D); derivative columns
+// are node-major, a * dim + i, over the point's nodes.
 #pragma once
 
+#include <array>
 #include <span>
 #include <string>
 #include <vector>
@@ -21,40 +35,128 @@ namespace rhizo {
 
 enum class Geometry { plane_strain, axisymmetric, solid };
 
-/// Current configuration of the two sides of one interface, as the host sees it.
+class ContactSearch;
+
+/// The two sides of one interface in the current configuration, as the host
+/// sees them. Built by the host; valid for one pair()/kinematics() sweep.
 struct ContactSurfaces {
   Geometry geometry = Geometry::plane_strain;
   int dim = 2;
-  std::span<const Vec3> slave_x;        ///< current coordinates of the slave nodes
-  std::span<const Vec3> master_x;       ///< current coordinates of the master nodes
-  std::span<const int> master_facets;   ///< master facet connectivity, local to master_x
-  int nodes_per_facet = 2;              ///< 2 (2-D segment), 3 or 4 (3-D facet)
-  std::span<const double> slave_area;   ///< tributary area of each slave node (reference)
+  std::span<const Vec3> slave_x;       ///< current coordinates of the slave nodes
+  std::span<const Vec3> slave_x_old;   ///< at the start of the step
+  std::span<const Vec3> slave_X;       ///< reference coordinates
+  std::span<const double> slave_area;  ///< tributary area of each slave node, reference [m2]
+  std::span<const Vec3> slave_normal;  ///< reference outward normal of the slave surface at each node
+  std::span<const Vec3> master_x;      ///< current coordinates of the master nodes
+  std::span<const Vec3> master_x_old;  ///< at the start of the step
+  std::span<const Vec3> master_X;      ///< reference coordinates
+  /// Master facets (2-D: 2-node segments, 3-D: 3- or 4-node faces), indices
+  /// into master_x, oriented so that the normal points out of the master body
+  /// (2-D: the master body lies to the left of a segment; 3-D: counter-
+  /// clockwise seen from outside).
+  std::span<const int> master_facets;
+  int nodes_per_facet = 2;
+  /// Facets around each master node, CSR: facets of node m are
+  /// node_facets[node_facet_offsets[m] .. node_facet_offsets[m + 1]).
+  std::span<const int> node_facet_offsets;
+  std::span<const int> node_facets;
+  /// Spatial index of the master facets in the current configuration.
+  const ContactSearch* search = nullptr;
+  /// Largest distance at which a slave node is paired [m]; beyond it the
+  /// point is open whatever its projection.
+  double search_radius = 0.0;
+
+  int n_slave() const { return static_cast<int>(slave_x.size()); }
+  int n_master() const { return static_cast<int>(master_x.size()); }
+  int n_facets() const { return nodes_per_facet ? static_cast<int>(master_facets.size()) / nodes_per_facet : 0; }
+  const int* facet(int f) const { return master_facets.data() + static_cast<std::ptrdiff_t>(f) * nodes_per_facet; }
+  std::span<const int> facets_of(int m) const {
+    return node_facets.subspan(static_cast<std::size_t>(node_facet_offsets[m]),
+                               static_cast<std::size_t>(node_facet_offsets[m + 1] - node_facet_offsets[m]));
+  }
 };
 
-/// One contact point: where its force goes, and its kinematics.
-struct ContactPointKinematics {
-  int slave = -1;                     ///< index into slave_x
-  std::vector<int> master_nodes;      ///< indices into master_x
-  std::vector<double> weights;        ///< force distribution: +1 on the slave, -N_i on master nodes
-  double gap = 0.0;                   ///< g_N, negative in penetration
-  Vec3 normal = Vec3::Zero();         ///< unit outward normal of the master side
-  Vec3 tangent1 = Vec3::Zero();
-  Vec3 tangent2 = Vec3::Zero();
-  double area = 0.0;
-  Vec2 projection = Vec2::Zero();     ///< master surface coordinates of the projection
-  /// dg_N/du and d(xi)/du over [slave, master_nodes...] x dim, row per quantity.
-  Eigen::MatrixXd derivatives;
+/// What a slave point is paired with. Stored by the host per point (double-
+/// buffered with the step), read and updated by the scheme's pair().
+struct ContactPairing {
+  int facet = -1;     ///< master facet, -1 when unpaired
+  int anchor = -1;    ///< master node the pairing is anchored on (schemes that use one), else -1
+  Vec2 xi = Vec2::Zero();  ///< facet coordinates of the projection at the last pairing
+  /// Unit tangent carried from the last converged step, so that the local
+  /// frame (and with it the stored tangential traction) moves continuously
+  /// from facet to facet; zero before the first step.
+  Vec3 reference_tangent = Vec3::Zero();
+};
+
+/// A node of a contact point: on the slave side or on the master side.
+struct ContactNode {
+  enum Side : int { slave = 0, master = 1 };
+  int side = slave;
+  int index = -1;
+};
+
+constexpr int kMaxContactNodes = 9;                        ///< slave node + an 8-node master cell
+constexpr int kMaxContactDofs = 3 * kMaxContactNodes;
+
+/// Kinematics of one contact point, with the derivatives of q = (g_N, dg_T1,
+/// dg_T2) with respect to the displacements of its nodes.
+struct ContactKinematics {
+  int n_nodes = 0;
+  std::array<ContactNode, kMaxContactNodes> nodes{};
+  int n_tangential = 1;  ///< 1 in 2-D, 2 in 3-D
+  double gap = 0.0;      ///< g_N, negative in penetration [m]
+  Vec2 slip_increment = Vec2::Zero();  ///< dg_T over the step, in the local frame [m]
+  Vec3 normal = Vec3::Zero();          ///< unit normal of the master side, pointing to the slave side
+  std::array<Vec3, 2> tangent{Vec3::Zero(), Vec3::Zero()};  ///< unit tangents of the local frame
+  Vec2 xi = Vec2::Zero();              ///< facet coordinates of the projection
+  double area = 0.0;                   ///< area the point carries [m2]
+  /// Rows g_N, dg_T1, dg_T2; the leading n_nodes * dim columns are used.
+  Eigen::Matrix<double, 3, kMaxContactDofs> jacobian = Eigen::Matrix<double, 3, kMaxContactDofs>::Zero();
+  /// d^2 q_k / du^2, k = 0 (g_N), 1, 2 (dg_T); leading blocks used.
+  std::array<Eigen::Matrix<double, kMaxContactDofs, kMaxContactDofs>, 3> hessian{};
 };
 
 class ContactScheme {
 public:
   virtual ~ContactScheme() = default;
   virtual bool supports(Geometry g) const = 0;
-  /// (Re)pair slave nodes with master facets and compute their kinematics.
-  /// `previous` is the last converged pairing (for hysteresis); may be empty.
-  virtual void evaluate(const ContactSurfaces& surfaces, std::span<const ContactPointKinematics> previous,
-                        std::vector<ContactPointKinematics>& points) const = 0;
+  /// True if the scheme re-pairs during the Newton loop (nts); false if the
+  /// pairing is made once at the start of the run and kept (ntn).
+  virtual bool repairs() const { return true; }
+  /// Updates the pairing of slave node `slave` in the current configuration.
+  /// `pairing` holds the pairing of the previous call (or of the last
+  /// converged step), so a scheme can apply hysteresis. Sets facet = -1 when
+  /// the node faces no master facet within the search radius.
+  virtual void pair(const ContactSurfaces& surfaces, int slave, ContactPairing& pairing) const = 0;
+  /// Kinematics of slave node `slave` for `pairing` (not modified). Returns
+  /// false if the point has none (unpaired); the host then treats it as open.
+  virtual bool kinematics(const ContactSurfaces& surfaces, int slave, const ContactPairing& pairing,
+                          ContactKinematics& out) const = 0;
+};
+
+/// Spatial index over the master facets of one interface (bins over their
+/// bounding boxes; built in O(n log n), queried in O(1) per point on average).
+/// The host builds it in the current configuration before each pairing sweep.
+class ContactSearch {
+public:
+  /// Indexes the facets of `surfaces` (its master_x, master_facets and
+  /// nodes_per_facet), each bounding box inflated by `margin`.
+  void build(const ContactSurfaces& surfaces, double margin);
+  /// Appends to `out` (cleared first) the facets whose inflated bounding box
+  /// contains x. Sorted, unique.
+  void facets_near(const Vec3& x, std::vector<int>& out) const;
+  /// The master node nearest to x among the nodes of the facets near x, or
+  /// -1 if there is none.
+  int nearest_node(const ContactSurfaces& surfaces, const Vec3& x) const;
+
+private:
+  int dim_ = 2;
+  Vec3 lo_ = Vec3::Zero();
+  double cell_ = 1.0;
+  std::array<int, 3> n_{1, 1, 1};
+  std::vector<int> offsets_;  ///< CSR over bins
+  std::vector<int> entries_;  ///< facet ids
+  std::vector<Vec3> box_lo_, box_hi_;  ///< inflated bounding box of each facet
 };
 
 }  // namespace rhizo
