@@ -30,7 +30,7 @@ target_link_libraries(rhizo_linalg PUBLIC MPI::MPI_CXX PRIVATE
   ${Amesos2_TPL_LIBRARIES} ${Ifpack2_TPL_LIBRARIES} ${Belos_TPL_LIBRARIES} ${Tpetra_TPL_LIBRARIES})
 
 file(GLOB RHIZO_CORE_SOURCES CONFIGURE_DEPENDS
-  src/plugin/*.cpp src/mesh/*.cpp src/fem/*.cpp src/solver/*.cpp src/input/*.cpp
+  src/plugin/*.cpp src/mesh/*.cpp src/fem/*.cpp src/contact/*.cpp src/solver/*.cpp src/input/*.cpp
   src/output/*.cpp src/model/*.cpp)
 add_library(rhizo_core STATIC ${RHIZO_CORE_SOURCES})
 target_include_directories(rhizo_core PUBLIC include ${CMAKE_CURRENT_BINARY_DIR}/include)

@@ -13,7 +13,7 @@
 //
 // Sign conventions: p_N >= 0 is the compressive contact pressure; t_T is the
 // traction conjugate to the slip (the slave side feels -t_T, opposing its
-// slip). No tension: an open gap (g_N >= 0) gives zero tractions and status
+// slip). No tension: an open gap (g_N > 0) gives zero tractions and status
 // open, and cohesion acts only in contact. Opening resets the stored traction
 // to zero; the plastic and accumulated slip are kept.
 //

@@ -29,7 +29,10 @@
 // parallel to the elastic part of the slip it resists; the slave side feels
 // -t_T (opposing its slip relative to the master), the master side +t_T.
 //
-// Contact is g_N < 0. An open gap (g_N >= 0) carries no traction of any kind:
+// Contact is g_N <= 0: touching (g_N = 0) is contact, with zero pressure but
+// the normal stiffness eps_N and the cohesion, so that bodies resting on each
+// other are solvable from the first iteration (issue 4). An open gap
+// (g_N > 0) carries no traction of any kind:
 // no tension, and no cohesion (cohesion acts only while the point is in
 // contact). Opening releases the tangential spring: the stored traction is
 // reset to zero, so a point that re-closes starts in stick from zero traction.
@@ -132,7 +135,7 @@ inline Status update(const InterfacePointInput& in, double mu, double cohesion, 
   out = InterfaceResponse{};
 
   // Open gap: no tension, no cohesion, the tangential spring is released.
-  if (!(g_N < 0.0)) {
+  if (!(g_N <= 0.0)) {
     new_state[at(kTraction)] = 0.0;
     new_state[at(kTraction + 1)] = 0.0;
     out.status = ContactStatus::open;

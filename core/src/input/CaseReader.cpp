@@ -24,6 +24,38 @@ namespace {
 
 namespace fs = std::filesystem;
 
+/// Validates a plugin's parameter map against the schema of the plugin
+/// `name` of `kind` (named by the key `name_key` of `mr`) and builds it with
+/// `make`. Every problem goes into `diag` (unknown name with "did you mean",
+/// bad parameters, the plugin's own cross-parameter checks); returns null then.
+template <class Make>
+auto build_plugin(const std::string& file, MapReader& mr, const std::string& name_key, const std::string& name,
+                  PluginKind kind, const std::set<std::string>& host_keys, const std::string& owner,
+                  const PluginManager& plugins, Diagnostics& diag, Make make) -> decltype(make(Parameters{})) {
+  const PluginEntry* entry = plugins.find(kind, name);
+  const std::string what = kind == PluginKind::material        ? "material model"
+                           : kind == PluginKind::interface_law ? "interface law"
+                                                               : "contact scheme";
+  if (!entry) {
+    const auto names = plugins.names(kind);
+    mr.error(mr.get(name_key), "unknown " + what + " '" + name + "'" + did_you_mean(name, names) +
+                                   "; registered: " + MapReader::join(names));
+    return nullptr;
+  }
+  const std::size_t before = diag.size();
+  const std::string object = owner + " (" + (kind == PluginKind::material ? "model" : what) + " '" + name + "')";
+  Parameters p = validate_parameters(file, mr.node(), entry->schema, host_keys, object, diag);
+  if (diag.size() != before) return nullptr;
+  try {
+    return make(p);
+  } catch (const ParameterError& e) {
+    diag.error(location_of_parameter(file, mr.node(), e.parameter()), object + ": " + e.what());
+  } catch (const std::exception& e) {
+    diag.error(location_of(file, mr.node()), object + ": " + e.what());
+  }
+  return nullptr;
+}
+
 /// Applies one "a.b.0.c=value" override to the YAML tree.
 void apply_override(YAML::Node& root, const std::string& spec, Diagnostics& diag) {
   const auto eq = spec.find('=');
@@ -496,29 +528,11 @@ static Model read_case_impl(const std::string& path, const CaseOptions& options,
           r.error(mat ? mat : it->second, "missing 'material: {model: NAME, ...parameters}'");
         } else {
           MapReader mr(file, mat, "body '" + body.name + "' material", diag);
-          const auto model_name = mr.text("model", std::nullopt, true);
-          if (model_name) {
+          if (const auto model_name = mr.text("model", std::nullopt, true)) {
             body.model = *model_name;
-            const PluginEntry* entry = plugins->find(PluginKind::material, *model_name);
-            if (!entry) {
-              const auto names = plugins->names(PluginKind::material);
-              mr.error(mr.get("model"), "unknown material model '" + *model_name + "'" +
-                                         did_you_mean(*model_name, names) +
-                                         "; registered: " + MapReader::join(names));
-            } else {
-              const std::size_t before = diag.size();
-              const std::string object = "body '" + body.name + "' (model '" + *model_name + "')";
-              Parameters p = validate_parameters(file, mat, entry->schema, {"model"}, object, diag);
-              if (diag.size() == before) {
-                try {
-                  body.material = plugins->make_material(*model_name, p);
-                } catch (const ParameterError& e) {
-                  diag.error(location_of_parameter(file, mat, e.parameter()), object + ": " + e.what());
-                } catch (const std::exception& e) {
-                  diag.error(location_of(file, mat), object + ": " + e.what());
-                }
-              }
-            }
+            body.material = build_plugin(file, mr, "model", *model_name, PluginKind::material, {"model"},
+                                         "body '" + body.name + "'", *plugins, diag,
+                                         [&](const Parameters& p) { return plugins->make_material(*model_name, p); });
           }
         }
         r.finish();
@@ -552,24 +566,88 @@ static Model read_case_impl(const std::string& path, const CaseOptions& options,
     }
   }
 
-  // 7. interfaces: contact schemes and laws are plugins; none is built in yet.
+  // 7. interfaces: a scheme plugin and a law plugin per interface (design §5).
   if (YAML::Node ifs = top.get("interfaces")) {
     if (!ifs.IsMap()) {
       top.error(ifs, "'interfaces' must map interface names to {scheme, law}");
     } else {
       for (auto it = ifs.begin(); it != ifs.end(); ++it) {
-        MapReader r(file, it->second, "interface '" + it->first.as<std::string>() + "'", diag);
-        YAML::Node scheme = r.get("scheme");
-        r.get("law");
-        const YAML::Node& cscheme = scheme;
-        const std::string type = scheme && scheme.IsMap() && cscheme["type"] ? cscheme["type"].as<std::string>() : "";
-        const auto names = plugins->names(PluginKind::contact_scheme);
-        if (!plugins->find(PluginKind::contact_scheme, type))
-          r.error(scheme ? scheme : it->second, "unknown contact scheme '" + type + "'" + did_you_mean(type, names) +
-                                                    "; registered: " + MapReader::join(names));
-        else
-          r.error(scheme, "contact interfaces are not solved by this version of rhizo yet");
+        InterfaceSpec in;
+        in.name = it->first.as<std::string>();
+        const std::string owner = "interface '" + in.name + "'";
+        MapReader r(file, it->second, owner, diag);
+        MapReader sr(file, r.get("scheme"), owner + " scheme", diag);
+        MapReader lr(file, r.get("law"), owner + " law", diag);
+        if (!sr.valid()) r.error_here("missing 'scheme: {type: NAME, slave: SURFACE, master: SURFACE, ...}'");
+        if (!lr.valid()) r.error_here("missing 'law: {model: NAME, ...parameters}'");
         r.finish();
+        if (!sr.valid() || !lr.valid()) continue;
+        // Host keys of the scheme map; the rest is the scheme plugin's schema.
+        const auto penalty = [&](const std::string& key) {
+          YAML::Node v = sr.get(key);
+          if (v && v.IsScalar() && v.Scalar() == "auto") return 0.0;
+          return sr.real(key, 0.0, Range::greater_than(0.0)).value_or(0.0);
+        };
+        in.normal_penalty = penalty("normal_penalty");
+        in.tangential_penalty = penalty("tangential_penalty");
+        in.penalty_factor = sr.real("penalty_factor", 10.0, Range::greater_than(0.0)).value();
+        in.search_radius = sr.real("search_radius", 0.0, Range::at_least(0.0)).value();
+        const auto slave = sr.text("slave", std::nullopt, true);
+        const auto master = sr.text("master", std::nullopt, true);
+        const auto type = sr.text("type", std::nullopt, true);
+        if (type) {
+          in.scheme_name = *type;
+          in.scheme = build_plugin(file, sr, "type", *type, PluginKind::contact_scheme,
+                                   {"type", "slave", "master", "normal_penalty", "tangential_penalty",
+                                    "penalty_factor", "search_radius"},
+                                   owner, *plugins, diag,
+                                   [&](const Parameters& p) { return plugins->make_contact_scheme(*type, p); });
+          if (in.scheme && !in.scheme->supports(model.geometry))
+            sr.error(sr.get("type"), "contact scheme '" + *type + "' does not support the " +
+                                         (model.geometry == Geometry::solid ? "3-D (solid)" : "2-D") +
+                                         " geometry of this problem");
+        }
+        if (const auto law = lr.text("model", std::nullopt, true)) {
+          in.law_name = *law;
+          in.law = build_plugin(file, lr, "model", *law, PluginKind::interface_law, {"model"}, owner, *plugins, diag,
+                                [&](const Parameters& p) { return plugins->make_interface_law(*law, p); });
+        }
+        // The two surfaces: side sets of the mesh, each on exactly one body.
+        const auto surface_body = [&](const std::optional<std::string>& name, const char* key) -> int {
+          if (!name || !mesh_ok) return -1;
+          const auto ss = model.mesh.side_sets.find(*name);
+          if (ss == model.mesh.side_sets.end()) {
+            sr.error(sr.get(key), std::string("unknown ") + key + " surface '" + *name + "'" +
+                                      did_you_mean(*name, boundary_names) +
+                                      " (a side set: a generated side or a Gmsh physical group of facets)");
+            return -1;
+          }
+          if (ss->second.n_facets() == 0) {
+            sr.error(sr.get(key), std::string(key) + " surface '" + *name + "' has no facets");
+            return -1;
+          }
+          std::set<int> found;
+          for (int b = 0; b < static_cast<int>(model.bodies.size()); ++b)
+            for (int blk : model.bodies[b].blocks)
+              for (int n : model.mesh.blocks[blk].connectivity)
+                if (n == ss->second.facets[0]) found.insert(b);
+          if (found.size() != 1) {
+            sr.error(sr.get(key), std::string(key) + " surface '" + *name + "' does not lie on " +
+                                      (found.empty() ? "any body" : "a single body"));
+            return -1;
+          }
+          return *found.begin();
+        };
+        in.slave = slave.value_or("");
+        in.master = master.value_or("");
+        in.slave_body = surface_body(slave, "slave");
+        in.master_body = surface_body(master, "master");
+        if (in.slave_body >= 0 && in.slave_body == in.master_body)
+          sr.error(sr.get("master"), "slave '" + in.slave + "' and master '" + in.master + "' are both on body '" +
+                                         model.bodies[in.slave_body].name +
+                                         "': self-contact is not supported; the two surfaces must be on different bodies");
+        // (No finish() on sr and lr: validate_parameters() reports their unknown keys.)
+        model.interfaces.push_back(std::move(in));
       }
     }
   }
@@ -745,11 +823,32 @@ static Model read_case_impl(const std::string& path, const CaseOptions& options,
         hs.name = hr.text("name", std::nullopt, true).value_or("");
         if (!hs.name.empty() && !names.insert(hs.name).second) hr.error(hr.get("name"), "two history entries are named '" + hs.name + "'");
         const bool has_r = hr.has("reaction"), has_d = hr.has("displacement"), has_s = hr.has("stress");
-        const bool has_v = hr.has("state");
-        if (int(has_r) + int(has_d) + int(has_s) + int(has_v) != 1) {
+        const bool has_v = hr.has("state"), has_i = hr.has("interface");
+        if (int(has_r) + int(has_d) + int(has_s) + int(has_v) + int(has_i) != 1) {
           hr.error_here("give exactly one of 'reaction: BOUNDARY', 'displacement: BOUNDARY', 'stress: BODY', "
-                        "'state: BODY'");
+                        "'state: BODY', 'interface: INTERFACE'");
           hr.finish();
+          continue;
+        }
+        if (has_i) {
+          hs.kind = HistoryKind::interface;
+          hs.target = hr.text("interface", std::string()).value();
+          std::vector<std::string> names;
+          for (const auto& in : model.interfaces) names.push_back(in.name);
+          const auto ii = std::find(names.begin(), names.end(), hs.target);
+          if (ii == names.end())
+            hr.error(hr.get("interface"), "unknown interface '" + hs.target + "'" + did_you_mean(hs.target, names) +
+                                              "; interfaces: " + MapReader::join(names));
+          else
+            hs.interface = static_cast<int>(ii - names.begin());
+          static const std::vector<std::string> quantities{"n_contact",        "n_stick",      "n_slip",
+                                                           "normal_force",     "tangential_force",
+                                                           "max_pressure",     "pairing_changes"};
+          if (const auto q = hr.text("quantity", std::nullopt, true, quantities))
+            hs.quantity = static_cast<InterfaceQuantity>(std::find(quantities.begin(), quantities.end(), *q) -
+                                                         quantities.begin());
+          hr.finish();
+          model.output.history.push_back(std::move(hs));
           continue;
         }
         if (has_v) {

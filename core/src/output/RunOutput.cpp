@@ -55,6 +55,9 @@ std::vector<double> RunOutput::history_values() const {
       case HistoryKind::state:
         v = problem_.average_state(h.body, h.state_offset);
         break;
+      case HistoryKind::interface:
+        v = problem_.interface_quantity(h.interface, h.quantity);
+        break;
     }
     values.push_back(v);
   }
@@ -156,6 +159,7 @@ void RunOutput::on_increment(const IncrementReport& inc) {
   j.set("dt", inc.dt);
   j.set("newton_iterations", inc.newton_iterations);
   j.set("cutbacks", inc.cutbacks);
+  if (problem_.has_contact()) j.set("pairing_changes", inc.pairing_changes);
   j.set("residuals", std::move(residuals));
   increments_.push_back(std::move(j));
 }
@@ -178,6 +182,21 @@ void RunOutput::finish(const RunReport& report) {
   j.set("linear_iterations", report.linear_iterations);
   j.set("wall_seconds", report.wall_seconds);
   j.set("field_frames", frames_);
+  if (problem_.has_contact()) {
+    Json ifs = Json::array();
+    for (const auto& ci : problem_.interfaces()) {
+      Json i = Json::object();
+      i.set("name", ci.spec().name);
+      i.set("scheme", ci.spec().scheme_name);
+      i.set("law", ci.spec().law_name);
+      i.set("points", ci.n_points());
+      i.set("normal_penalty", ci.normal_penalty());
+      i.set("tangential_penalty", ci.tangential_penalty());
+      i.set("search_radius", ci.search_radius());
+      ifs.push_back(std::move(i));
+    }
+    j.set("interfaces", std::move(ifs));
+  }
   j.set("increment_log", increments_);
   j.set("resolved_input", m.resolved_input);
   std::ofstream os(directory_ + "/summary.json");

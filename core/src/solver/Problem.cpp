@@ -96,7 +96,13 @@ Problem::Problem(const Model& model, const Communicator& comm) : model_(model), 
   for (int n = 0; n < n_nodes; ++n)
     if (partition_.node_owner[n] == comm_.rank())
       for (int i = 0; i < d; ++i) owned_dofs_.push_back(static_cast<long long>(n) * d + i);
-  system_ = std::make_unique<LinearSystem>(comm_, n_dofs(), owned_dofs_, element_dofs);
+  base_dofs_ = std::move(element_dofs);
+  system_ = std::make_unique<LinearSystem>(comm_, n_dofs(), owned_dofs_, base_dofs_);
+
+  // 4. Contact interfaces (their sparsity joins the graph at the first assembly).
+  for (int i = 0; i < static_cast<int>(model_.interfaces.size()); ++i)
+    interfaces_.emplace_back(model_, i, partition_.node_owner, comm_.rank());
+  pairing_changes_per_interface_.assign(interfaces_.size(), 0);
 
   Ke_.resize(static_cast<std::size_t>(max_dofs) * max_dofs);
   Re_.resize(max_dofs);
@@ -175,8 +181,33 @@ Status Problem::assemble(int step, double time, double dt) {
   build_dirichlet(step);
   const Mesh& mesh = model_.mesh;
   const int d = dim();
-  system_->begin_assembly();
   int worst = 0;
+
+  // Contact first: pairing and point blocks; a pairing that couples new DOFs
+  // widens the sparsity graph (collectively) before the matrix is filled.
+  if (!interfaces_.empty()) {
+    bool grow = false;
+    int changes = 0;
+    for (std::size_t i = 0; i < interfaces_.size(); ++i) {
+      int c = 0;
+      const Status st = interfaces_[i].evaluate(u_, u_old_, update_pairing_, force_stick_, time, dt, c);
+      worst = std::max(worst, worst_code(st));
+      const int all = static_cast<int>(comm_.sum(static_cast<long long>(c)));
+      pairing_changes_per_interface_[i] += all;
+      changes += all;
+      grow = grow || interfaces_[i].needs_new_pattern();
+    }
+    pairing_changes_ += changes;
+    if (comm_.max(grow ? 1 : 0) > 0) {
+      std::vector<std::vector<long long>> dofs = base_dofs_;
+      for (auto& ci : interfaces_) {
+        ci.grow_patterns();
+        ci.append_patterns(dofs);
+      }
+      system_ = std::make_unique<LinearSystem>(comm_, n_dofs(), owned_dofs_, dofs);
+    }
+  }
+  system_->begin_assembly();
 
   std::array<Vec3, kMaxNodes> X;
   for (auto& s : stores_) {
@@ -257,6 +288,8 @@ Status Problem::assemble(int step, double time, double dt) {
     }
   }
 
+  for (const auto& ci : interfaces_) ci.add_to(*system_);
+
   system_->finish_assembly();
   reactions_ = system_->gather_rhs();
   system_->apply_dirichlet(fixed_owned_);
@@ -291,6 +324,7 @@ LinearSolveReport Problem::solve(std::vector<double>& du) {
 
 void Problem::commit() {
   u_old_ = u_;
+  for (auto& ci : interfaces_) ci.commit();
   for (auto& s : stores_) {
     s.state_old = s.state_new;
     s.F_old = s.F_new;
@@ -299,6 +333,7 @@ void Problem::commit() {
 
 void Problem::restore() {
   u_ = u_old_;
+  for (auto& ci : interfaces_) ci.restore();
   for (auto& s : stores_) {
     s.state_new = s.state_old;
     s.F_new = s.F_old;
@@ -332,6 +367,57 @@ double Problem::average_state(int body, int offset) const {
   }
   comm_.sum_in_place(acc);
   return acc[1] > 0 ? acc[0] / acc[1] : 0.0;
+}
+
+double Problem::interface_quantity(int interface, InterfaceQuantity q) const {
+  const ContactInterface& ci = interfaces_[static_cast<std::size_t>(interface)];
+  if (q == InterfaceQuantity::pairing_changes) return pairing_changes_per_interface_[static_cast<std::size_t>(interface)];
+  std::vector<double> acc(4, 0.0);  // n_contact, n_stick, n_slip, normal force
+  Vec3 tangential = Vec3::Zero();
+  double max_p = 0.0;
+  for (int p = 0; p < ci.n_points(); ++p) {
+    if (!ci.owns(p)) continue;
+    const ContactPointResult& r = ci.results()[static_cast<std::size_t>(p)];
+    if (r.status == ContactStatus::open) continue;
+    acc[0] += 1;
+    acc[r.status == ContactStatus::stick ? 1 : 2] += 1;
+    acc[3] += r.pressure * r.area;
+    tangential += r.traction_vector * r.area;
+    max_p = std::max(max_p, r.pressure);
+  }
+  std::vector<double> t{tangential[0], tangential[1], tangential[2]};
+  comm_.sum_in_place(acc);
+  comm_.sum_in_place(t);
+  switch (q) {
+    case InterfaceQuantity::n_contact: return acc[0];
+    case InterfaceQuantity::n_stick: return acc[1];
+    case InterfaceQuantity::n_slip: return acc[2];
+    case InterfaceQuantity::normal_force: return acc[3];
+    case InterfaceQuantity::tangential_force: return std::sqrt(t[0] * t[0] + t[1] * t[1] + t[2] * t[2]);
+    case InterfaceQuantity::max_pressure: return comm_.max(max_p);
+    case InterfaceQuantity::pairing_changes: break;
+  }
+  return 0.0;
+}
+
+std::vector<double> Problem::interface_field(int interface, const std::string& name) const {
+  const ContactInterface& ci = interfaces_[static_cast<std::size_t>(interface)];
+  const int nt = dim() - 1;
+  const int width = name == "traction" ? nt : 1;
+  std::vector<double> v(static_cast<std::size_t>(ci.n_points()) * width, 0.0);
+  for (int p = 0; p < ci.n_points(); ++p) {
+    if (!ci.owns(p)) continue;
+    const ContactPointResult& r = ci.results()[static_cast<std::size_t>(p)];
+    double* out = v.data() + static_cast<std::size_t>(p) * width;
+    if (name == "gap") out[0] = r.gap;
+    else if (name == "pressure") out[0] = r.pressure;
+    else if (name == "traction") for (int a = 0; a < nt; ++a) out[a] = r.traction[a];
+    else if (name == "slip") out[0] = r.slip;
+    else if (name == "status") out[0] = static_cast<double>(static_cast<int>(r.status));
+    else throw std::logic_error("unknown interface field '" + name + "'");
+  }
+  comm_.sum_in_place(v);
+  return v;
 }
 
 }  // namespace rhizo

@@ -125,7 +125,27 @@ RunReport Solver::run(const Observer& on_increment) {
       std::vector<double> residuals;
       int iterations = 0;
       std::string why;
-      const bool ok = newton(s, t_new, dt_try, residuals, iterations, why);
+      // Two-phase contact iteration (design §4; thesis §2.1, §2.3): first every
+      // point in contact sticks; from that equilibrium, the friction law
+      // applies and Newton iterates again. Without contact, one phase.
+      problem_.begin_increment();
+      bool ok = false;
+      if (problem_.has_contact()) {
+        problem_.set_force_stick(true);
+        ok = newton(s, t_new, dt_try, residuals, iterations, why);
+        if (!ok) why = "stick phase: " + why;
+        problem_.set_force_stick(false);
+        if (ok) {
+          std::vector<double> r2;
+          int it2 = 0;
+          ok = newton(s, t_new, dt_try, r2, it2, why);
+          if (!ok) why = "slip phase: " + why;
+          iterations += it2;
+          residuals.insert(residuals.end(), r2.begin(), r2.end());
+        }
+      } else {
+        ok = newton(s, t_new, dt_try, residuals, iterations, why);
+      }
       report.newton_iterations += iterations;
       if (!ok) {
         problem_.restore();
@@ -160,6 +180,7 @@ RunReport Solver::run(const Observer& on_increment) {
       inc.newton_iterations = iterations;
       inc.cutbacks = cutbacks_here;
       inc.residuals = residuals;
+      inc.pairing_changes = problem_.pairing_changes();
       inc.wall_seconds = seconds_since(t0);
       inc.last_of_step = time >= step.end_time - 1e-12 * std::max(1.0, std::abs(step.end_time));
       cutbacks_here = 0;

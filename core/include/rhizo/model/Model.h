@@ -16,6 +16,7 @@
 #include "rhizo/model/Expression.h"
 #include "rhizo/sdk/ConstitutiveModel.h"
 #include "rhizo/sdk/ContactScheme.h"
+#include "rhizo/sdk/InterfaceLaw.h"
 
 namespace rhizo {
 
@@ -61,6 +62,28 @@ struct Body {
   bool fbar = true;         ///< F-bar (de Souza Neto et al. 1996) for quad4/hex8
   double density = 0.0;     ///< [kg/m3]
   InitialStress initial_stress;
+};
+
+/// A contact interface (design §5, issue 4): a slave side set of one body
+/// against a master side set of another, discretised by a scheme plugin, with
+/// an interface-law plugin at every contact point. The host owns the points.
+struct InterfaceSpec {
+  std::string name;
+  std::string scheme_name, law_name;
+  std::shared_ptr<const ContactScheme> scheme;
+  std::shared_ptr<const InterfaceLaw> law;
+  std::string slave, master;  ///< side-set names
+  int slave_body = -1, master_body = -1;
+  /// Penalties [Pa/m]; 0 means `auto`: eps = penalty_factor * modulus / h,
+  /// with the P-wave modulus (normal) or shear modulus (tangential) of the
+  /// adjacent bodies at the initial state and h their surface facet size,
+  /// the softer side governing (docs/theory/contact.md).
+  double normal_penalty = 0.0;
+  double tangential_penalty = 0.0;
+  double penalty_factor = 10.0;
+  /// Pairing distance [m]; 0 means `auto`: the larger of the two surfaces'
+  /// largest facet sizes.
+  double search_radius = 0.0;
 };
 
 struct DisplacementBC {
@@ -110,7 +133,13 @@ struct TimeStepSettings {
   int target_iterations = 6;
 };
 
-enum class HistoryKind { reaction, displacement, stress, state };
+enum class HistoryKind { reaction, displacement, stress, state, interface };
+
+/// Interface history quantities (issue 4): counts of points by status, the
+/// resultant normal and tangential forces on the slave side [N] (per unit
+/// thickness in plane strain; the whole ring in axisymmetry), the largest
+/// contact pressure [Pa], and the pairing changes of the last increment.
+enum class InterfaceQuantity { n_contact, n_stick, n_slip, normal_force, tangential_force, max_pressure, pairing_changes };
 
 struct HistorySpec {
   std::string name;
@@ -120,6 +149,8 @@ struct HistorySpec {
   std::vector<int> nodes;  ///< reaction / displacement
   int body = -1;           ///< stress, state
   int state_offset = 0;    ///< state: index of the averaged double within a point's state
+  int interface = -1;      ///< interface: index into Model::interfaces
+  InterfaceQuantity quantity = InterfaceQuantity::n_contact;
 };
 
 struct OutputSpec {
@@ -139,6 +170,7 @@ struct Model {
   std::vector<DisplacementBC> displacements;
   std::vector<TractionBC> tractions;
   std::vector<PressureBC> pressures;
+  std::vector<InterfaceSpec> interfaces;
   std::vector<std::string> side_set_names;  ///< stable order for the side-set indices above
   std::vector<StepSpec> steps;
   NewtonSettings newton;

@@ -8,11 +8,13 @@
 // Model is borrowed and must outlive the Problem.
 #pragma once
 
+#include <algorithm>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "rhizo/common/Communicator.h"
+#include "rhizo/contact/ContactInterface.h"
 #include "rhizo/linalg/LinearSystem.h"
 #include "rhizo/mesh/Partition.h"
 #include "rhizo/model/Model.h"
@@ -78,6 +80,29 @@ public:
   /// reactions at constrained DOFs. Valid after assemble().
   const std::vector<double>& reactions() const { return reactions_; }
 
+  /// Contact (issue 4). The two-phase iteration of design §4: with
+  /// force_stick, every point in contact sticks (first Newton phase).
+  void set_force_stick(bool stick) { force_stick_ = stick; }
+  /// Whether assemble() re-pairs contact points (the Newton loop may freeze
+  /// the pairing).
+  void set_update_pairing(bool update) { update_pairing_ = update; }
+  bool has_contact() const { return !interfaces_.empty(); }
+  const std::vector<ContactInterface>& interfaces() const { return interfaces_; }
+  /// Pairing changes (a point's master facet changed between two
+  /// assemblies), summed over all interfaces and ranks since begin_increment().
+  int pairing_changes() const { return pairing_changes_; }
+  /// Starts counting the pairing changes of a new increment attempt.
+  void begin_increment() {
+    pairing_changes_ = 0;
+    std::fill(pairing_changes_per_interface_.begin(), pairing_changes_per_interface_.end(), 0);
+  }
+  /// An interface history quantity at the trial state (collective).
+  double interface_quantity(int interface, InterfaceQuantity q) const;
+  /// One trial result field of every point of an interface, gathered on every
+  /// rank (collective): gap, pressure, traction (n_tangential values per point),
+  /// slip, status.
+  std::vector<double> interface_field(int interface, const std::string& name) const;
+
   /// Volume-averaged Cauchy stress of a body (collective).
   Mat3 average_stress(int body) const;
   /// Volume average of one double of the per-point state of a body (collective).
@@ -101,6 +126,11 @@ private:
   int fixed_step_ = -1;
   std::vector<double> reactions_;
   std::unique_ptr<LinearSystem> system_;
+  std::vector<std::vector<long long>> base_dofs_;  ///< element and facet DOF lists (the graph without contact)
+  std::vector<ContactInterface> interfaces_;
+  bool force_stick_ = false, update_pairing_ = true;
+  int pairing_changes_ = 0;
+  std::vector<int> pairing_changes_per_interface_;
   // Scratch buffers, sized once (no allocation in the element loop).
   std::vector<double> Ke_, Re_, ue_;
   std::vector<long long> dofs_;

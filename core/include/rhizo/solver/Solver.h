@@ -27,7 +27,8 @@ struct IncrementReport {
   double dt = 0.0;
   int newton_iterations = 0;
   int cutbacks = 0;          ///< failed attempts before this increment converged
-  std::vector<double> residuals;  ///< residual norm per Newton iteration (iteration 0 first)
+  std::vector<double> residuals;  ///< residual norm per Newton iteration (iteration 0 first; with contact, the stick phase then the slip phase)
+  int pairing_changes = 0;   ///< contact pairing changes during the converged attempt
   double wall_seconds = 0.0;      ///< since the start of the run
   bool last_of_step = false;
 };

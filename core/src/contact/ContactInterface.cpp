@@ -1,0 +1,398 @@
+#include "rhizo/contact/ContactInterface.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+#include "rhizo/fem/Shape.h"
+#include "rhizo/linalg/LinearSystem.h"
+
+namespace rhizo {
+
+namespace {
+
+/// Unique sorted nodes of a side set's facets.
+std::vector<int> facet_nodes(const SideSet& ss) {
+  std::vector<int> n(ss.facets.begin(), ss.facets.end());
+  std::sort(n.begin(), n.end());
+  n.erase(std::unique(n.begin(), n.end()), n.end());
+  return n;
+}
+
+int local_index(const std::vector<int>& sorted, int global) {
+  return static_cast<int>(std::lower_bound(sorted.begin(), sorted.end(), global) - sorted.begin());
+}
+
+/// Reference size of a facet: its length (2-D) or the square root of its area (3-D).
+double facet_size(const Mesh& mesh, const SideSet& ss, int f) {
+  const int nn = cell_n_nodes(ss.facet_type);
+  const int* fn = ss.facets.data() + static_cast<std::ptrdiff_t>(f) * nn;
+  if (nn == 2) return (mesh.nodes[fn[1]] - mesh.nodes[fn[0]]).norm();
+  const Vec3 a = mesh.nodes[fn[1]] - mesh.nodes[fn[0]], b = mesh.nodes[fn[nn - 1]] - mesh.nodes[fn[0]];
+  return std::sqrt(a.cross(b).norm() * (nn == 3 ? 0.5 : 1.0));
+}
+
+/// P-wave and shear moduli of a body's material at its initial state at X:
+/// the diagonal of the tangent dP/dF at F = I (lambda + 2 mu and mu for an
+/// isotropic elastic material).
+std::pair<double, double> initial_moduli(const Body& body, const Vec3& X, int dim) {
+  const auto vars = body.material->state_variables();
+  std::vector<double> s(static_cast<std::size_t>(state_size(vars)), 0.0), s_new;
+  int off = 0;
+  for (const auto& v : vars) {
+    for (int c = 0; c < v.size; ++c) s[static_cast<std::size_t>(off + c)] = v.initial.empty() ? 0.0 : v.initial[static_cast<std::size_t>(c)];
+    off += v.size;
+  }
+  body.material->initialise(body.initial_stress.at(X), StateView(s));
+  s_new = s;
+  MaterialInput in;
+  MaterialOutput out;
+  body.material->update(in, ConstStateView(s), StateView(s_new), out);
+  double M = 0.0, G = 0.0;
+  for (int i = 0; i < dim; ++i) M += out.A(4 * i, 4 * i) / dim;
+  G = 0.5 * (out.A(1, 1) + out.A(3, 3));  // dP_xy/dF_xy and dP_yx/dF_yx
+  return {std::abs(M), std::abs(G)};
+}
+
+}  // namespace
+
+ContactInterface::ContactInterface(const Model& model, int index, std::span<const int> node_owner, int rank)
+    : model_(model), index_(index), dim_(model.dim()) {
+  const InterfaceSpec& in = spec();
+  const Mesh& mesh = model.mesh;
+  const SideSet& slave = mesh.side_sets.at(in.slave);
+  const SideSet& master = mesh.side_sets.at(in.master);
+
+  // Slave nodes and their reference tributary areas (a node carries the
+  // integral of its shape function over the adjacent facets; in
+  // axisymmetry the ring 2 pi r, in plane strain the thickness).
+  slave_nodes_ = facet_nodes(slave);
+  const int ns = static_cast<int>(slave_nodes_.size());
+  slave_area_.assign(static_cast<std::size_t>(ns), 0.0);
+  slave_normal_.assign(static_cast<std::size_t>(ns), Vec3::Zero());
+  const int snn = cell_n_nodes(slave.facet_type);
+  for (int f = 0; f < slave.n_facets(); ++f) {
+    const int* fn = slave.facets.data() + static_cast<std::ptrdiff_t>(f) * snn;
+    if (snn == 2) {
+      const Vec3 &X1 = mesh.nodes[fn[0]], &X2 = mesh.nodes[fn[1]];
+      const double L = (X2 - X1).norm();
+      double a1 = 0.5 * L, a2 = 0.5 * L;
+      if (model.geometry == Geometry::axisymmetric) {
+        a1 = 2.0 * std::numbers::pi * L * (2.0 * X1[0] + X2[0]) / 6.0;
+        a2 = 2.0 * std::numbers::pi * L * (X1[0] + 2.0 * X2[0]) / 6.0;
+      } else {
+        a1 *= model.thickness;
+        a2 *= model.thickness;
+      }
+      const Vec3 t = X2 - X1, n(t[1], -t[0], 0.0);
+      for (int k = 0; k < 2; ++k) {
+        const int p = local_index(slave_nodes_, fn[k]);
+        slave_area_[static_cast<std::size_t>(p)] += k == 0 ? a1 : a2;
+        slave_normal_[static_cast<std::size_t>(p)] += n;
+      }
+    } else {
+      const QuadratureRule& rule = quadrature(slave.facet_type);
+      for (int q = 0; q < rule.n; ++q) {
+        const ShapeValues sv = shape(slave.facet_type, rule.xi[q]);
+        Vec3 g1 = Vec3::Zero(), g2 = Vec3::Zero();
+        for (int a = 0; a < snn; ++a) {
+          g1 += sv.dN[a][0] * mesh.nodes[fn[a]];
+          g2 += sv.dN[a][1] * mesh.nodes[fn[a]];
+        }
+        const Vec3 n = g1.cross(g2);
+        for (int a = 0; a < snn; ++a) {
+          const int p = local_index(slave_nodes_, fn[a]);
+          slave_area_[static_cast<std::size_t>(p)] += rule.w[q] * sv.N[a] * n.norm();
+          slave_normal_[static_cast<std::size_t>(p)] += rule.w[q] * sv.N[a] * n;
+        }
+      }
+    }
+  }
+  for (auto& n : slave_normal_)
+    if (n.norm() > 0) n.normalize();
+
+  // Master facets, local numbering, and the facets around each master node.
+  master_nodes_ = facet_nodes(master);
+  nodes_per_facet_ = cell_n_nodes(master.facet_type);
+  master_facets_.resize(master.facets.size());
+  for (std::size_t k = 0; k < master.facets.size(); ++k) master_facets_[k] = local_index(master_nodes_, master.facets[k]);
+  const int nm = static_cast<int>(master_nodes_.size());
+  node_facet_offsets_.assign(static_cast<std::size_t>(nm) + 1, 0);
+  for (int m : master_facets_) ++node_facet_offsets_[static_cast<std::size_t>(m) + 1];
+  for (int m = 0; m < nm; ++m) node_facet_offsets_[static_cast<std::size_t>(m) + 1] += node_facet_offsets_[static_cast<std::size_t>(m)];
+  node_facets_.resize(master_facets_.size());
+  {
+    std::vector<int> fill(node_facet_offsets_.begin(), node_facet_offsets_.end() - 1);
+    for (std::size_t k = 0; k < master_facets_.size(); ++k)
+      node_facets_[static_cast<std::size_t>(fill[static_cast<std::size_t>(master_facets_[k])]++)] =
+          static_cast<int>(k) / nodes_per_facet_;
+  }
+
+  slave_X_.resize(static_cast<std::size_t>(ns));
+  for (int p = 0; p < ns; ++p) slave_X_[static_cast<std::size_t>(p)] = mesh.nodes[slave_nodes_[static_cast<std::size_t>(p)]];
+  master_X_.resize(static_cast<std::size_t>(nm));
+  for (int m = 0; m < nm; ++m) master_X_[static_cast<std::size_t>(m)] = mesh.nodes[master_nodes_[static_cast<std::size_t>(m)]];
+  slave_x_ = slave_x_old_ = slave_X_;
+  master_x_ = master_x_old_ = master_X_;
+
+  owned_.assign(static_cast<std::size_t>(ns), 0);
+  for (int p = 0; p < ns; ++p)
+    if (node_owner[static_cast<std::size_t>(slave_nodes_[static_cast<std::size_t>(p)])] == rank) {
+      owned_[static_cast<std::size_t>(p)] = 1;
+      owned_points_.push_back(p);
+    }
+
+  // Facet sizes: the search radius and the `auto` penalties.
+  double h_slave = 0.0, h_master = 0.0, h_max = 0.0;
+  for (int f = 0; f < slave.n_facets(); ++f) {
+    const double h = facet_size(mesh, slave, f);
+    h_slave += h / slave.n_facets();
+    h_max = std::max(h_max, h);
+  }
+  for (int f = 0; f < master.n_facets(); ++f) {
+    const double h = facet_size(mesh, master, f);
+    h_master += h / master.n_facets();
+    h_max = std::max(h_max, h);
+  }
+  radius_ = in.search_radius > 0.0 ? in.search_radius : h_max;
+  eps_N_ = in.normal_penalty;
+  eps_T_ = in.tangential_penalty;
+  if (eps_N_ <= 0.0 || eps_T_ <= 0.0) {
+    const auto [Ms, Gs] = initial_moduli(model.bodies[static_cast<std::size_t>(in.slave_body)], slave_X_.front(), dim_);
+    const auto [Mm, Gm] = initial_moduli(model.bodies[static_cast<std::size_t>(in.master_body)], master_X_.front(), dim_);
+    if (eps_N_ <= 0.0) eps_N_ = in.penalty_factor * std::min(Ms / h_slave, Mm / h_master);
+    if (eps_T_ <= 0.0) eps_T_ = in.penalty_factor * std::min(Gs / h_slave, Gm / h_master);
+    if (!(eps_N_ > 0.0) || !(eps_T_ > 0.0) || !std::isfinite(eps_N_) || !std::isfinite(eps_T_))
+      throw std::runtime_error("interface '" + in.name +
+                               "': the automatic penalty is not positive (a body without stiffness at its initial "
+                               "state); give normal_penalty and tangential_penalty");
+  }
+
+  // Per-point state.
+  pairing_old_.assign(static_cast<std::size_t>(ns), ContactPairing{});
+  pairing_ = pairing_old_;
+  const auto vars = in.law->state_variables();
+  law_state_size_ = state_size(vars);
+  law_old_.assign(static_cast<std::size_t>(ns) * law_state_size_, 0.0);
+  for (int p = 0; p < ns; ++p) {
+    int off = 0;
+    for (const auto& v : vars) {
+      for (int c = 0; c < v.size; ++c)
+        law_old_[static_cast<std::size_t>(p) * law_state_size_ + off + c] =
+            v.initial.empty() ? 0.0 : v.initial[static_cast<std::size_t>(c)];
+      off += v.size;
+    }
+  }
+  law_new_ = law_old_;
+  slip_old_.assign(static_cast<std::size_t>(ns), 0.0);
+  results_.assign(static_cast<std::size_t>(ns), ContactPointResult{});
+  tangent_.assign(static_cast<std::size_t>(ns), Vec3::Zero());
+  pattern_.assign(static_cast<std::size_t>(ns), {});
+  current_nodes_.assign(static_cast<std::size_t>(ns), {});
+}
+
+ContactSurfaces ContactInterface::surfaces() const {
+  ContactSurfaces s;
+  s.geometry = model_.geometry;
+  s.dim = dim_;
+  s.slave_x = slave_x_;
+  s.slave_x_old = slave_x_old_;
+  s.slave_X = slave_X_;
+  s.slave_area = slave_area_;
+  s.slave_normal = slave_normal_;
+  s.master_x = master_x_;
+  s.master_x_old = master_x_old_;
+  s.master_X = master_X_;
+  s.master_facets = master_facets_;
+  s.nodes_per_facet = nodes_per_facet_;
+  s.node_facet_offsets = node_facet_offsets_;
+  s.node_facets = node_facets_;
+  s.search = &search_;
+  s.search_radius = radius_;
+  return s;
+}
+
+void ContactInterface::update_positions(std::span<const double> u, std::span<const double> u_old) {
+  const auto place = [&](const std::vector<int>& nodes, const std::vector<Vec3>& X, std::vector<Vec3>& x,
+                         std::vector<Vec3>& x_old) {
+    for (std::size_t k = 0; k < nodes.size(); ++k) {
+      x[k] = x_old[k] = X[k];
+      for (int i = 0; i < dim_; ++i) {
+        const std::size_t g = static_cast<std::size_t>(nodes[k]) * dim_ + i;
+        x[k][i] += u[g];
+        x_old[k][i] += u_old[g];
+      }
+    }
+  };
+  place(slave_nodes_, slave_X_, slave_x_, slave_x_old_);
+  place(master_nodes_, master_X_, master_x_, master_x_old_);
+}
+
+Status ContactInterface::evaluate(std::span<const double> u, std::span<const double> u_old, bool update_pairing,
+                                  bool force_stick, double time, double dt, int& pairing_changes) {
+  const InterfaceSpec& in = spec();
+  update_positions(u, u_old);
+  const ContactSurfaces surf = surfaces();
+  pairing_changes = 0;
+  if (update_pairing && (in.scheme->repairs() || !paired_once_)) {
+    search_.build(surf, radius_);
+    for (int p : owned_points_) {
+      const int before = pairing_[static_cast<std::size_t>(p)].facet;
+      in.scheme->pair(surf, p, pairing_[static_cast<std::size_t>(p)]);
+      if (pairing_[static_cast<std::size_t>(p)].facet != before && paired_once_) ++pairing_changes;
+    }
+    paired_once_ = true;
+  }
+
+  blocks_.clear();
+  block_dofs_.clear();
+  block_k_.clear();
+  block_r_.clear();
+  needs_pattern_ = false;
+  int worst = 0;
+  const std::vector<double> no_external(in.law->external_variables().size(), 0.0);
+  for (int p : owned_points_) {
+    const std::size_t pp = static_cast<std::size_t>(p);
+    ContactPointResult& res = results_[pp];
+    res = ContactPointResult{};
+    res.area = slave_area_[pp];
+    res.slip = slip_old_[pp];
+    res.facet = pairing_[pp].facet;
+    double* st_new = law_new_.data() + pp * law_state_size_;
+    const double* st_old = law_old_.data() + pp * law_state_size_;
+    current_nodes_[pp].clear();
+    if (!in.scheme->kinematics(surf, p, pairing_[pp], kin_)) {
+      // Unpaired: the point is open; the law state is that of an open point.
+      InterfacePointInput pin;
+      pin.normal_gap = radius_;
+      pin.n_tangential = dim_ - 1;
+      pin.normal_penalty = eps_N_;
+      pin.tangential_penalty = eps_T_;
+      pin.area = slave_area_[pp];
+      pin.time = time;
+      pin.dt = dt;
+      pin.external = no_external;
+      InterfaceResponse r;
+      worst = std::max(worst, static_cast<int>(in.law->update(pin, ConstStateView(st_old, law_state_size_),
+                                                                StateView(st_new, law_state_size_), r)));
+      res.gap = radius_;
+      continue;
+    }
+    InterfacePointInput pin;
+    pin.normal_gap = kin_.gap;
+    pin.slip_increment = kin_.slip_increment;
+    pin.n_tangential = kin_.n_tangential;
+    pin.normal_penalty = eps_N_;
+    pin.tangential_penalty = eps_T_;
+    pin.area = slave_area_[pp];
+    pin.force_stick = force_stick;
+    pin.time = time;
+    pin.dt = dt;
+    pin.external = no_external;
+    InterfaceResponse r;
+    const Status st = in.law->update(pin, ConstStateView(st_old, law_state_size_), StateView(st_new, law_state_size_), r);
+    worst = std::max(worst, static_cast<int>(st));
+    tangent_[pp] = kin_.tangent[0];
+    res.gap = kin_.gap;
+    res.normal = kin_.normal;
+    res.status = r.status;
+    double dslip = 0.0;
+    for (int a = 0; a < kin_.n_tangential; ++a) dslip += kin_.slip_increment[a] * kin_.slip_increment[a];
+    res.slip = slip_old_[pp] + std::sqrt(dslip);
+    if (st == Status::inadmissible || r.status == ContactStatus::open) continue;
+    res.pressure = r.normal_pressure;
+    res.traction = r.tangential_traction;
+    for (int a = 0; a < kin_.n_tangential; ++a) res.traction_vector += r.tangential_traction[a] * kin_.tangent[static_cast<std::size_t>(a)];
+
+    // lambda = (-p_N, t_T1, t_T2) and D = d lambda / d q (ContactScheme.h).
+    const int nq = 1 + kin_.n_tangential;
+    Eigen::Vector3d lambda(-r.normal_pressure, r.tangential_traction[0], r.tangential_traction[1]);
+    Eigen::Matrix3d D = Eigen::Matrix3d::Zero();
+    D(0, 0) = -r.dpN_dgN;
+    for (int a = 0; a < kin_.n_tangential; ++a) {
+      D(1 + a, 0) = r.dtT_dgN[a];
+      for (int b = 0; b < kin_.n_tangential; ++b) D(1 + a, 1 + b) = r.dtT_dgT(a, b);
+    }
+    const int n = kin_.n_nodes * dim_;
+    const double A = slave_area_[pp];
+    const auto J = kin_.jacobian.topLeftCorner(nq, n);
+    Block blk;
+    blk.n = n;
+    blk.offset = block_dofs_.size();
+    blk.k_offset = block_k_.size();
+    block_dofs_.resize(blk.offset + static_cast<std::size_t>(n));
+    block_r_.resize(blk.offset + static_cast<std::size_t>(n));
+    block_k_.resize(blk.k_offset + static_cast<std::size_t>(n) * n);
+    Eigen::Map<Eigen::VectorXd> R(block_r_.data() + blk.offset, n);
+    Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>> K(
+        block_k_.data() + blk.k_offset, n, n);
+    R = A * (J.transpose() * lambda.head(nq));
+    K = A * (J.transpose() * D.topLeftCorner(nq, nq) * J);
+    for (int k = 0; k < nq; ++k) K += (A * lambda[k]) * kin_.hessian[static_cast<std::size_t>(k)].topLeftCorner(n, n);
+    for (int a = 0; a < kin_.n_nodes; ++a) {
+      const ContactNode& cn = kin_.nodes[static_cast<std::size_t>(a)];
+      const int g = cn.side == ContactNode::slave ? slave_nodes_[static_cast<std::size_t>(cn.index)]
+                                                  : master_nodes_[static_cast<std::size_t>(cn.index)];
+      current_nodes_[pp].push_back(g);
+      for (int i = 0; i < dim_; ++i) block_dofs_[blk.offset + static_cast<std::size_t>(a * dim_ + i)] = static_cast<long long>(g) * dim_ + i;
+    }
+    blocks_.push_back(blk);
+    std::vector<int>& cur = current_nodes_[pp];
+    std::sort(cur.begin(), cur.end());
+    if (!std::includes(pattern_[pp].begin(), pattern_[pp].end(), cur.begin(), cur.end())) needs_pattern_ = true;
+  }
+  return static_cast<Status>(worst);
+}
+
+void ContactInterface::grow_patterns() {
+  // Grow-only union of the nodes a point has coupled, so a point oscillating
+  // between two pairings does not rebuild the graph each time; capped so a
+  // point that slides far does not drag a long history of nodes along.
+  constexpr std::size_t kCap = 3 * kMaxContactNodes;
+  for (int p : owned_points_) {
+    std::vector<int>& pat = pattern_[static_cast<std::size_t>(p)];
+    const std::vector<int>& cur = current_nodes_[static_cast<std::size_t>(p)];
+    if (std::includes(pat.begin(), pat.end(), cur.begin(), cur.end())) continue;
+    std::vector<int> merged;
+    std::set_union(pat.begin(), pat.end(), cur.begin(), cur.end(), std::back_inserter(merged));
+    pat = merged.size() <= kCap ? std::move(merged) : cur;
+  }
+  needs_pattern_ = false;
+}
+
+void ContactInterface::append_patterns(std::vector<std::vector<long long>>& element_dofs) const {
+  for (int p : owned_points_) {
+    const std::vector<int>& pat = pattern_[static_cast<std::size_t>(p)];
+    if (pat.empty()) continue;
+    std::vector<long long> dofs;
+    dofs.reserve(pat.size() * static_cast<std::size_t>(dim_));
+    for (int g : pat)
+      for (int i = 0; i < dim_; ++i) dofs.push_back(static_cast<long long>(g) * dim_ + i);
+    element_dofs.push_back(std::move(dofs));
+  }
+}
+
+void ContactInterface::add_to(LinearSystem& system) const {
+  for (const Block& b : blocks_)
+    system.add(std::span<const long long>(block_dofs_.data() + b.offset, static_cast<std::size_t>(b.n)),
+               std::span<const double>(block_k_.data() + b.k_offset, static_cast<std::size_t>(b.n) * b.n),
+               std::span<const double>(block_r_.data() + b.offset, static_cast<std::size_t>(b.n)));
+}
+
+void ContactInterface::commit() {
+  law_old_ = law_new_;
+  for (int p : owned_points_) {
+    const std::size_t pp = static_cast<std::size_t>(p);
+    slip_old_[pp] = results_[pp].slip;
+    if (tangent_[pp].norm() > 0) pairing_[pp].reference_tangent = tangent_[pp];
+  }
+  pairing_old_ = pairing_;
+}
+
+void ContactInterface::restore() {
+  law_new_ = law_old_;
+  pairing_ = pairing_old_;
+}
+
+}  // namespace rhizo
