@@ -1,9 +1,10 @@
-# Contract tests: every material and every interface law registered by the
+# Contract tests: every material, interface law and contact scheme registered by the
 # plugins of the build tree (design §7). One executable; each check shows up in
 # ctest per plugin name, e.g.
 # Registered/MaterialContract.TangentMatchesFiniteDifferences/neo_hookean,
 # Registered/InterfaceLawContract.TangentMatchesFiniteDifferences/mohr_coulomb.
-add_executable(rhizo_contract_tests test_material_contract.cpp test_interface_law_contract.cpp)
+add_executable(rhizo_contract_tests test_material_contract.cpp test_interface_law_contract.cpp
+                                    test_contact_scheme_contract.cpp)
 target_link_libraries(rhizo_contract_tests PRIVATE rhizo_core GTest::gtest_main)
 target_include_directories(rhizo_contract_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_compile_definitions(rhizo_contract_tests PRIVATE RHIZO_BUILD_PLUGIN_DIR="${RHIZO_BUILD_PLUGIN_DIR}")

@@ -1,0 +1,474 @@
+// plugins/contact_nts/NodeToSegment.h
+//
+// Kinematics of one node-to-segment contact point, shared by the contact
+// schemes nts (Nts.cpp) and nts_stabilised (plugins/contact_nts_stabilised);
+// theory in docs/theory/contact_schemes.md. Wriggers, Computational Contact
+// Mechanics (2006), §4.3 (2-D), §9 (linearisation), node-to-surface chapter (3-D).
+//
+//   master point   x̄(ξ) = Σ_i N_i(ξ) x_i          segment N = (1-ξ, ξ), ξ ∈ [0, 1];
+//                                                  tri3 area coordinates; quad4
+//                                                  bilinear on [-1, 1]^2, Gmsh order
+//   facet normal   2-D  n = (a_y, -a_x) / |a|, a = x_2 - x_1 (master body on the left)
+//                  3-D  n = x̄,ξ1 × x̄,ξ2 / |x̄,ξ1 × x̄,ξ2| (facets counter-clockwise from outside)
+//   gap            g_N = (x_s - x̄(ξ)) · n          negative in penetration (Wriggers eq. 4.4)
+//   frame          τ_1 = unit(t - (t·n) n), t = the pairing's reference tangent when it is
+//                  set and not nearly parallel to n, else t = x̄,ξ1;  τ_2 = n × τ_1 (3-D)
+//   slip increment dg_T,α = τ_α · [(x_s - x_s,old) - Σ_i N_i(ξ) (x_i - x_i,old)]
+//                  (measured on the master surface at the current projection)
+//
+// Projection: ξ is a function of the nodal positions, and every quantity is
+// evaluated in Jet<N> arithmetic (rhizo/sdk/Jet.h) with the displacements of
+// the point's nodes as the N = n_nodes * dim variables (node-major a*dim + i,
+// node 0 the slave), so the derivatives pass through ξ, n and the frame: the
+// first and second derivatives that the host's tangent needs are exact.
+//   2-D segment   ξ = (x_s - x_1)·a / (a·a)                   closed form
+//   tri3          the 2x2 normal equations of the plane, closed form
+//   quad4         closest point, Newton on r_α = (x_s - x̄)·x̄,α = 0 in doubles to
+//                 convergence, then two Newton iterations in Jet arithmetic.
+//   smooth (2-D)  (x_s - x̄(ξ)) × ñ(ξ) = 0 with ñ = (1-ξ) n_1 + ξ n_2 (nodal normals):
+//                 a quadratic solved in doubles, then two Newton iterations in Jets.
+// Why two Jet iterations give exact first and second derivatives: write one
+// exact Newton iteration as ξ' = Φ(ξ, u). At the root ξ*(u), ∂Φ/∂ξ = 0 (that
+// is what makes Newton quadratic). Starting from the converged value with zero
+// derivatives, the first iteration gives dξ'/du = Φ_u = dξ*/du (implicit
+// differentiation of ξ* = Φ(ξ*, u)); its Hessian misses the terms
+// 2 Φ_uξ dξ* + Φ_ξξ dξ* dξ*, which need dξ; the second iteration, starting from
+// the exact gradient, gives Φ_uu + 2 Φ_uξ dξ* + Φ_ξξ dξ* dξ* + Φ_ξ d²ξ, and
+// Φ_ξ = 0 removes the only term with the inexact Hessian. Values change by
+// round-off only, since the start is already converged.
+//
+// The smooth normal field of nts_stabilised (2-D): nodal normals
+// n_m = unit(Σ_{f ∋ m} n_f) over the facets adjacent to master node m; on a
+// segment ñ(ξ) = (1-ξ) n_1 + ξ n_2, g_N = (x_s - x̄)·ñ/|ñ|, normal ñ/|ñ|. The
+// point's nodes are then the slave, the two segment nodes and the other node
+// of each facet adjacent to either end (up to 5 nodes on a manifold curve).
+//
+// Everything here is header-only and stateless; positions come from
+// ContactSurfaces (current, x_current; start of the step, x_old, constants).
+#pragma once
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+
+#include "rhizo/sdk/ContactScheme.h"
+#include "rhizo/sdk/Jet.h"
+
+namespace rhizo::node_to_segment {
+
+/// Tolerance of "the projection lies inside the facet", in facet coordinates.
+constexpr double kInsideTolerance = 1e-10;
+
+// --- the nodes of one contact point ------------------------------------------
+
+/// The nodes of a contact point (slave first) with their current positions and
+/// their positions at the start of the step.
+struct PointNodes {
+  int n = 0;
+  std::array<ContactNode, kMaxContactNodes> node{};
+  std::array<Vec3, kMaxContactNodes> x{}, x_old{};
+
+  /// Local index of (side, index), appended if new; -1 if the point is full.
+  int add(const ContactSurfaces& s, ContactNode::Side side, int index) {
+    for (int a = 0; a < n; ++a)
+      if (node[a].side == side && node[a].index == index) return a;
+    if (n == kMaxContactNodes) return -1;
+    const auto i = static_cast<std::size_t>(index);
+    node[n] = ContactNode{side, index};
+    x[n] = side == ContactNode::slave ? s.slave_x[i] : s.master_x[i];
+    x_old[n] = side == ContactNode::slave ? s.slave_x_old[i] : s.master_x_old[i];
+    return n++;
+  }
+};
+
+/// The slave node and the nodes of `facet`, in facet order (local 1..nodes_per_facet).
+inline PointNodes facet_nodes(const ContactSurfaces& s, int slave, int facet) {
+  PointNodes p;
+  p.add(s, ContactNode::slave, slave);
+  const int* fn = s.facet(facet);
+  for (int k = 0; k < s.nodes_per_facet; ++k) p.add(s, ContactNode::master, fn[k]);
+  return p;
+}
+
+/// Position of local node a: current coordinates plus the displacement
+/// variables a*dim + i (components beyond dim are constants; N = 0 gives a
+/// plain double evaluation).
+template <int N>
+JetVec3<N> position(const PointNodes& p, int a, int dim) {
+  JetVec3<N> r = JetVec3<N>::constant(p.x[static_cast<std::size_t>(a)]);
+  if constexpr (N > 0)
+    for (int i = 0; i < dim; ++i) r[i] = Jet<N>::variable(p.x[static_cast<std::size_t>(a)][i], a * dim + i);
+  return r;
+}
+
+// --- facet geometry ----------------------------------------------------------
+
+template <int N>
+using Xi = std::array<Jet<N>, 2>;
+
+/// Shape functions of a facet and the derivatives of x̄ at xi.
+template <int N>
+struct FacetPoint {
+  std::array<Jet<N>, 4> shape;
+  JetVec3<N> x;                  ///< x̄(ξ)
+  std::array<JetVec3<N>, 2> dx;  ///< x̄,ξ1, x̄,ξ2 (the second zero in 2-D)
+  JetVec3<N> dx12;               ///< x̄,ξ1ξ2 (quad4 only; x̄,ξαα = 0 for all three facets)
+};
+
+/// Corners of the quad4 reference square in Gmsh order.
+constexpr double kQuadCorner[4][2] = {{-1.0, -1.0}, {1.0, -1.0}, {1.0, 1.0}, {-1.0, 1.0}};
+
+template <int N>
+FacetPoint<N> facet_point(int dim, int nodes_per_facet, const JetVec3<N>* xm, const Xi<N>& xi) {
+  FacetPoint<N> r;
+  std::array<Jet<N>, 4> d1{}, d2{}, d12{};
+  if (dim == 2) {
+    r.shape = {1.0 - xi[0], xi[0], Jet<N>(0.0), Jet<N>(0.0)};
+    d1 = {Jet<N>(-1.0), Jet<N>(1.0), Jet<N>(0.0), Jet<N>(0.0)};
+  } else if (nodes_per_facet == 3) {
+    r.shape = {1.0 - xi[0] - xi[1], xi[0], xi[1], Jet<N>(0.0)};
+    d1 = {Jet<N>(-1.0), Jet<N>(1.0), Jet<N>(0.0), Jet<N>(0.0)};
+    d2 = {Jet<N>(-1.0), Jet<N>(0.0), Jet<N>(1.0), Jet<N>(0.0)};
+  } else {
+    for (int a = 0; a < 4; ++a) {
+      const double s1 = kQuadCorner[a][0], s2 = kQuadCorner[a][1];
+      const Jet<N> f1 = 1.0 + s1 * xi[0], f2 = 1.0 + s2 * xi[1];
+      r.shape[a] = 0.25 * (f1 * f2);
+      d1[a] = (0.25 * s1) * f2;
+      d2[a] = (0.25 * s2) * f1;
+      d12[a] = Jet<N>(0.25 * s1 * s2);
+    }
+  }
+  const int n = dim == 2 ? 2 : nodes_per_facet;
+  r.x = r.dx[0] = r.dx[1] = r.dx12 = JetVec3<N>::constant(Vec3::Zero());
+  for (int a = 0; a < n; ++a) {
+    r.x = r.x + r.shape[a] * xm[a];
+    r.dx[0] = r.dx[0] + d1[a] * xm[a];
+    r.dx[1] = r.dx[1] + d2[a] * xm[a];
+    r.dx12 = r.dx12 + d12[a] * xm[a];
+  }
+  return r;
+}
+
+/// True if xi lies in the facet extended by `extension` times its parametric
+/// length (segment and tri3: 1, quad4: 2).
+inline bool inside_facet(int dim, int nodes_per_facet, const Vec2& xi, double extension) {
+  if (!xi.allFinite()) return false;
+  if (dim == 2) return xi[0] >= -extension && xi[0] <= 1.0 + extension;
+  if (nodes_per_facet == 3) return xi[0] >= -extension && xi[1] >= -extension && xi[0] + xi[1] <= 1.0 + extension;
+  return std::abs(xi[0]) <= 1.0 + 2.0 * extension && std::abs(xi[1]) <= 1.0 + 2.0 * extension;
+}
+
+/// The nearest point of the parametric facet to xi (a clamp, in facet coordinates).
+inline Vec2 clamp_to_facet(int dim, int nodes_per_facet, Vec2 xi) {
+  if (dim == 2) return {std::clamp(xi[0], 0.0, 1.0), 0.0};
+  if (nodes_per_facet == 4) return xi.cwiseMax(-1.0).cwiseMin(1.0);
+  xi = xi.cwiseMax(0.0);
+  const double sum = xi[0] + xi[1];
+  if (sum > 1.0) {  // onto the hypotenuse, perpendicular in (ξ1, ξ2)
+    xi.array() -= 0.5 * (sum - 1.0);
+    xi = xi.cwiseMax(0.0).cwiseMin(1.0);
+  }
+  return xi;
+}
+
+// --- the kinematics ----------------------------------------------------------
+
+/// g_N, dg_T, the frame and ξ of one point, as jets in its node displacements.
+template <int N>
+struct PointJets {
+  bool found = false;  ///< the projection exists (and converged)
+  Jet<N> gap;
+  std::array<Jet<N>, 2> slip;
+  JetVec3<N> normal;
+  std::array<JetVec3<N>, 2> tangent;
+  Xi<N> xi;
+};
+
+/// The part common to every projection: gap, frame and slip increment from
+/// the master point, its unit normal n and the positions. `xm` are the
+/// positions of the n_shape nodes carrying the shape functions, local nodes
+/// 1..n_shape of p.
+template <int N>
+void finish(const PointNodes& p, int dim, const JetVec3<N>& xs, const JetVec3<N>* xm, int n_shape,
+            const FacetPoint<N>& fp, const JetVec3<N>& n, const Vec3& reference_tangent, PointJets<N>& r) {
+  r.normal = n;
+  r.gap = dot(xs - fp.x, n);
+
+  // Frame: the carried tangent if it is usable, else the facet's first tangent.
+  Vec3 t_ref = reference_tangent;
+  for (int i = dim; i < 3; ++i) t_ref[i] = 0.0;
+  JetVec3<N> t = fp.dx[0];
+  const Vec3 nv = n.value();
+  const double t_len = t_ref.norm();
+  if (t_len > 0.0 && (t_ref - t_ref.dot(nv) * nv).norm() > 1e-3 * t_len) t = JetVec3<N>::constant(t_ref);
+  r.tangent[0] = normalized(t - dot(t, n) * n);
+  r.tangent[1] = dim == 3 ? cross(n, r.tangent[0]) : JetVec3<N>::constant(Vec3::Zero());
+
+  // Relative displacement over the step, measured on the master surface at ξ.
+  JetVec3<N> d = xs - JetVec3<N>::constant(p.x_old[0]);
+  for (int k = 0; k < n_shape; ++k) d = d - fp.shape[k] * (xm[k] - JetVec3<N>::constant(p.x_old[k + 1]));
+  r.slip[0] = dot(r.tangent[0], d);
+  r.slip[1] = dim == 3 ? dot(r.tangent[1], d) : Jet<N>(0.0);
+  r.found = std::isfinite(r.gap.v) && std::isfinite(r.slip[0].v) && std::isfinite(r.slip[1].v);
+}
+
+/// One exact Newton iteration for the closest point on a quad4,
+/// r_α = (x_s - x̄)·x̄,α = 0, K_αβ = x̄,α·x̄,β - (x_s - x̄)·x̄,αβ. Returns the step size.
+template <int N>
+double quad4_newton_step(const JetVec3<N>& xs, const JetVec3<N>* xm, Xi<N>& xi) {
+  const FacetPoint<N> fp = facet_point<N>(3, 4, xm, xi);
+  const JetVec3<N> d = xs - fp.x;
+  const Jet<N> r0 = dot(d, fp.dx[0]), r1 = dot(d, fp.dx[1]);
+  const Jet<N> k00 = dot(fp.dx[0], fp.dx[0]), k11 = dot(fp.dx[1], fp.dx[1]);
+  const Jet<N> k01 = dot(fp.dx[0], fp.dx[1]) - dot(d, fp.dx12);
+  const Jet<N> inv_det = inverse(k00 * k11 - k01 * k01);
+  const Jet<N> step0 = (k11 * r0 - k01 * r1) * inv_det, step1 = (k00 * r1 - k01 * r0) * inv_det;
+  xi[0] += step0;
+  xi[1] += step1;
+  return std::hypot(step0.v, step1.v);
+}
+
+/// Kinematics on a facet with the facet's own normal (the classic scheme; the
+/// local nodes of p are the slave and the facet's nodes in order). `xi_start`
+/// starts the quad4 Newton iteration.
+template <int N>
+PointJets<N> evaluate_facet(const PointNodes& p, int dim, int nodes_per_facet, const Vec2& xi_start,
+                            const Vec3& reference_tangent) {
+  PointJets<N> r;
+  const int n_shape = dim == 2 ? 2 : nodes_per_facet;
+  const JetVec3<N> xs = position<N>(p, 0, dim);
+  std::array<JetVec3<N>, 4> xm;
+  for (int k = 0; k < n_shape; ++k) xm[k] = position<N>(p, k + 1, dim);
+  JetVec3<N> n;
+  if (dim == 2) {  // Wriggers eq. 4.4-4.6
+    const JetVec3<N> a = xm[1] - xm[0];
+    r.xi = {dot(xs - xm[0], a) / dot(a, a), Jet<N>(0.0)};
+    n[0] = a[1];
+    n[1] = -a[0];
+    n[2] = Jet<N>(0.0);
+  } else if (nodes_per_facet == 3) {
+    const JetVec3<N> e1 = xm[1] - xm[0], e2 = xm[2] - xm[0], d = xs - xm[0];
+    const Jet<N> m00 = dot(e1, e1), m01 = dot(e1, e2), m11 = dot(e2, e2), b0 = dot(e1, d), b1 = dot(e2, d);
+    const Jet<N> inv_det = inverse(m00 * m11 - m01 * m01);
+    r.xi = {(m11 * b0 - m01 * b1) * inv_det, (m00 * b1 - m01 * b0) * inv_det};
+    n = cross(e1, e2);
+  } else {
+    // Converge in doubles, then two Newton iterations in jets (see the top).
+    std::array<JetVec3<0>, 4> xm0;
+    for (int k = 0; k < 4; ++k) xm0[k] = position<0>(p, k + 1, dim);
+    const JetVec3<0> xs0 = position<0>(p, 0, dim);
+    Xi<0> xi0 = {Jet<0>(xi_start[0]), Jet<0>(xi_start[1])};
+    bool converged = false;
+    for (int it = 0; it < 50 && !converged; ++it) {
+      const double step = quad4_newton_step<0>(xs0, xm0.data(), xi0);
+      if (!std::isfinite(step) || std::abs(xi0[0].v) > 1e3 || std::abs(xi0[1].v) > 1e3) break;
+      converged = step < 1e-14 * (1.0 + std::abs(xi0[0].v) + std::abs(xi0[1].v));
+    }
+    if (!converged) return r;
+    r.xi = {Jet<N>(xi0[0].v), Jet<N>(xi0[1].v)};
+    for (int it = 0; it < 2; ++it) quad4_newton_step<N>(xs, xm.data(), r.xi);
+    const FacetPoint<N> fp = facet_point<N>(3, 4, xm.data(), r.xi);
+    n = cross(fp.dx[0], fp.dx[1]);
+  }
+  const FacetPoint<N> fp = facet_point<N>(dim, nodes_per_facet, xm.data(), r.xi);
+  finish<N>(p, dim, xs, xm.data(), n_shape, fp, normalized(n), reference_tangent, r);
+  return r;
+}
+
+/// The facets adjacent to each end of a 2-D segment, as pairs of local nodes
+/// of the point, for the nodal normals of the smooth field.
+struct SmoothStencil {
+  std::array<int, 2> n_facets{};
+  std::array<std::array<std::array<int, 2>, kMaxContactNodes>, 2> facets{};
+};
+
+/// The point's nodes for the smooth field on segment `facet`: slave, the two
+/// segment nodes, then the other nodes of the facets adjacent to either end.
+/// False if they do not fit in one point (a master node shared by more than
+/// four segments).
+inline bool smooth_nodes(const ContactSurfaces& s, int slave, int facet, PointNodes& p, SmoothStencil& st) {
+  p = facet_nodes(s, slave, facet);
+  const int* fn = s.facet(facet);
+  for (int e = 0; e < 2; ++e) {
+    st.n_facets[e] = 0;
+    for (int f : s.facets_of(fn[e])) {
+      if (st.n_facets[e] == kMaxContactNodes) return false;
+      const int* gn = s.facet(f);
+      const int a = p.add(s, ContactNode::master, gn[0]), b = p.add(s, ContactNode::master, gn[1]);
+      if (a < 0 || b < 0) return false;
+      st.facets[e][st.n_facets[e]++] = {a, b};
+    }
+  }
+  return true;
+}
+
+/// Unit outward normal of the segment from local node a to local node b (2-D).
+template <int N>
+JetVec3<N> segment_normal(const JetVec3<N>& xa, const JetVec3<N>& xb) {
+  JetVec3<N> n;
+  n[0] = xb[1] - xa[1];
+  n[1] = xa[0] - xb[0];
+  n[2] = Jet<N>(0.0);
+  return normalized(n);
+}
+
+template <int N>
+Jet<N> cross2(const JetVec3<N>& u, const JetVec3<N>& v) {
+  return u[0] * v[1] - u[1] * v[0];
+}
+
+/// Kinematics on a 2-D segment with the smooth normal field (nts_stabilised).
+template <int N>
+PointJets<N> evaluate_smooth_segment(const PointNodes& p, const SmoothStencil& st, const Vec3& reference_tangent) {
+  constexpr int dim = 2;
+  PointJets<N> r;
+  std::array<JetVec3<N>, kMaxContactNodes> x;
+  for (int a = 0; a < p.n; ++a) x[a] = position<N>(p, a, dim);
+  const JetVec3<N>& xs = x[0];
+  const JetVec3<N>* xm = &x[1];
+  std::array<JetVec3<N>, 2> nodal;
+  for (int e = 0; e < 2; ++e) {
+    JetVec3<N> sum = JetVec3<N>::constant(Vec3::Zero());
+    for (int k = 0; k < st.n_facets[e]; ++k)
+      sum = sum + segment_normal<N>(x[st.facets[e][k][0]], x[st.facets[e][k][1]]);
+    nodal[e] = normalized(sum);
+  }
+  const JetVec3<N> a = xm[1] - xm[0], dn = nodal[1] - nodal[0];
+
+  // (x_s - x_1 - ξ a) × (n_1 + ξ dn) = A ξ² + B ξ + C = 0, in doubles.
+  const Vec3 pv = (xs - xm[0]).value(), av = a.value(), n1 = nodal[0].value(), dnv = dn.value();
+  const auto c2 = [](const Vec3& u, const Vec3& v) { return u[0] * v[1] - u[1] * v[0]; };
+  const double A = -c2(av, dnv), B = c2(pv, dnv) - c2(av, n1), C = c2(pv, n1);
+  double xi0 = std::numeric_limits<double>::quiet_NaN();
+  if (std::abs(A) <= 1e-14 * (std::abs(B) + std::abs(C))) {
+    xi0 = -C / B;
+  } else {
+    const double disc = B * B - 4.0 * A * C;
+    if (disc < 0.0) return r;  // beyond the focus of the normal fan: no projection
+    const double q = -0.5 * (B + std::copysign(std::sqrt(disc), B));
+    const double roots[2] = {q / A, q != 0.0 ? C / q : q / A};
+    // The root nearer to the slave node; the other is where the normal lines
+    // of the fan cross far from the segment.
+    double best = std::numeric_limits<double>::infinity();
+    for (double root : roots) {
+      const double dist = (pv - root * av).norm();
+      if (std::isfinite(root) && dist < best) {
+        best = dist;
+        xi0 = root;
+      }
+    }
+  }
+  if (!std::isfinite(xi0)) return r;
+  Jet<N> xi(xi0);
+  for (int it = 0; it < 2; ++it) {
+    const JetVec3<N> d = xs - (xm[0] + xi * a), nt = nodal[0] + xi * dn;
+    xi -= cross2(d, nt) / (cross2(d, dn) - cross2(a, nt));
+  }
+  r.xi = {xi, Jet<N>(0.0)};
+  const FacetPoint<N> fp = facet_point<N>(dim, 2, xm, r.xi);
+  finish<N>(p, dim, xs, xm, 2, fp, normalized(nodal[0] + xi * dn), reference_tangent, r);
+  return r;
+}
+
+/// Copies the jets into the host's ContactKinematics. False if the projection
+/// does not exist.
+template <int N>
+bool copy_kinematics(const PointJets<N>& r, const PointNodes& p, const ContactSurfaces& s, int slave,
+                     ContactKinematics& out) {
+  static_assert(N <= kMaxContactDofs, "a contact point has at most kMaxContactDofs unknowns");
+  if (!r.found || p.n * s.dim != N) return false;
+  out.n_nodes = p.n;
+  out.nodes = p.node;
+  out.n_tangential = s.dim - 1;
+  out.gap = r.gap.v;
+  out.slip_increment = {r.slip[0].v, r.slip[1].v};
+  out.normal = r.normal.value();
+  out.tangent = {r.tangent[0].value(), r.tangent[1].value()};
+  out.xi = {r.xi[0].v, r.xi[1].v};
+  out.area = s.slave_area[static_cast<std::size_t>(slave)];
+  out.jacobian.setZero();
+  for (auto& h : out.hessian) h.setZero();
+  const Jet<N>* q[3] = {&r.gap, &r.slip[0], &r.slip[1]};
+  for (int k = 0; k < 3; ++k) {
+    out.jacobian.row(k).template head<N>() = q[k]->g.transpose();
+    out.hessian[static_cast<std::size_t>(k)].template topLeftCorner<N, N>() = q[k]->h;
+  }
+  return true;
+}
+
+// --- what the schemes call ---------------------------------------------------
+
+/// The projection of a slave node in doubles, for pairing.
+struct Projection {
+  bool found = false;
+  Vec2 xi = Vec2::Zero();
+  double gap = 0.0;
+};
+
+template <int N>
+Projection to_projection(const PointJets<N>& r) {
+  return {r.found, Vec2(r.xi[0].v, r.xi[1].v), r.gap.v};
+}
+
+/// Closest-point projection of slave node `slave` on `facet` (facet normal).
+inline Projection project_on_facet(const ContactSurfaces& s, int slave, int facet, const Vec2& xi_start) {
+  const PointNodes p = facet_nodes(s, slave, facet);
+  return to_projection(evaluate_facet<0>(p, s.dim, s.nodes_per_facet, xi_start, Vec3::Zero()));
+}
+
+/// Projection of slave node `slave` on 2-D segment `facet` along the smooth normal field.
+inline Projection project_on_smooth_segment(const ContactSurfaces& s, int slave, int facet) {
+  PointNodes p;
+  SmoothStencil st;
+  if (!smooth_nodes(s, slave, facet, p, st)) return {};
+  return to_projection(evaluate_smooth_segment<0>(p, st, Vec3::Zero()));
+}
+
+/// x̄(xi) on `facet`, in doubles.
+inline Vec3 point_on_facet(const ContactSurfaces& s, int facet, const Vec2& xi) {
+  std::array<JetVec3<0>, 4> xm;
+  const int* fn = s.facet(facet);
+  const int n_shape = s.dim == 2 ? 2 : s.nodes_per_facet;
+  for (int k = 0; k < n_shape; ++k) xm[k] = JetVec3<0>::constant(s.master_x[static_cast<std::size_t>(fn[k])]);
+  return facet_point<0>(s.dim, s.nodes_per_facet, xm.data(), Xi<0>{Jet<0>(xi[0]), Jet<0>(xi[1])}).x.value();
+}
+
+/// Kinematics of slave node `slave` on `facet` with the facet normal
+/// (classic node-to-segment; nts_stabilised in 3-D).
+inline bool facet_kinematics(const ContactSurfaces& s, int slave, int facet, const ContactPairing& pairing,
+                             ContactKinematics& out) {
+  const PointNodes p = facet_nodes(s, slave, facet);
+  const Vec2& xi = pairing.xi;
+  const Vec3& t = pairing.reference_tangent;
+  if (s.dim == 2 && s.nodes_per_facet == 2)
+    return copy_kinematics(evaluate_facet<6>(p, 2, 2, xi, t), p, s, slave, out);
+  if (s.dim == 3 && s.nodes_per_facet == 3)
+    return copy_kinematics(evaluate_facet<12>(p, 3, 3, xi, t), p, s, slave, out);
+  if (s.dim == 3 && s.nodes_per_facet == 4)
+    return copy_kinematics(evaluate_facet<15>(p, 3, 4, xi, t), p, s, slave, out);
+  return false;
+}
+
+/// Kinematics of slave node `slave` on 2-D segment `facet` with the smooth
+/// normal field; the Jet size follows the number of nodes the nodal normals reach.
+inline bool smooth_segment_kinematics(const ContactSurfaces& s, int slave, int facet, const ContactPairing& pairing,
+                                      ContactKinematics& out) {
+  PointNodes p;
+  SmoothStencil st;
+  if (s.dim != 2 || s.nodes_per_facet != 2 || !smooth_nodes(s, slave, facet, p, st)) return false;
+  const Vec3& t = pairing.reference_tangent;
+  switch (p.n) {
+    case 3: return copy_kinematics(evaluate_smooth_segment<6>(p, st, t), p, s, slave, out);
+    case 4: return copy_kinematics(evaluate_smooth_segment<8>(p, st, t), p, s, slave, out);
+    case 5: return copy_kinematics(evaluate_smooth_segment<10>(p, st, t), p, s, slave, out);
+    case 6: return copy_kinematics(evaluate_smooth_segment<12>(p, st, t), p, s, slave, out);
+    case 7: return copy_kinematics(evaluate_smooth_segment<14>(p, st, t), p, s, slave, out);
+    case 8: return copy_kinematics(evaluate_smooth_segment<16>(p, st, t), p, s, slave, out);
+    case 9: return copy_kinematics(evaluate_smooth_segment<18>(p, st, t), p, s, slave, out);
+    default: return false;
+  }
+}
+
+}  // namespace rhizo::node_to_segment

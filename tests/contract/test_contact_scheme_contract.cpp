@@ -1,0 +1,357 @@
+// Contract tests for every registered contact scheme (design §5 and §7,
+// style.md "Tests"). The plugins are loaded from the build tree and each check
+// runs once per registered scheme name, so a new scheme is covered without
+// anyone writing a test for it. Configurations: a 2-D polyline of three
+// segments (plane strain, and axisymmetric at r > 0), a warped quad4 facet and
+// a tri3 facet (solid), each with random perturbations and random
+// start-of-step positions, and with and without a carried reference tangent.
+//
+//   SchemaIsDocumented        a description; every parameter has a doc string and
+//                             units, and a default inside its range.
+//   DerivativesMatchFiniteDifferences
+//                             after pair(), the jacobian of (g_N, dg_T1, dg_T2)
+//                             and each of its three Hessians against central
+//                             differences of kinematics() with the pairing held
+//                             fixed; relative error < 1e-6 row by row / matrix by
+//                             matrix; the columns beyond n_nodes * dim are zero.
+//   FrameAndPointAreConsistent
+//                             slave node first, area = the slave's tributary area,
+//                             n_tangential = dim - 1, an orthonormal frame
+//                             (normal, tangents), and tangent 1 along the carried
+//                             reference tangent projected on the tangent plane.
+//   NoMotionGivesNoSlip       x = x_old for every node: dg_T = 0.
+//   RigidMasterMotionPlusSlaveMotion
+//                             master translated rigidly by c over the step, slave
+//                             by c + δ: dg_T,α = τ_α · δ (the relative displacement).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "contract/ContactScene.h"
+#include "contract/ContractHelpers.h"
+#include "rhizo/plugin/PluginManager.h"
+
+namespace {
+
+using rhizo::ContactKinematics;
+using rhizo::ContactNode;
+using rhizo::ContactPairing;
+using rhizo::ContactScheme;
+using rhizo::Geometry;
+using rhizo::Vec3;
+using rhizo::contract::ContactScene;
+
+constexpr double kFdStep = 1.0e-6;       // [m]; the scenes are O(1 m)
+constexpr double kFdTolerance = 1.0e-6;  // relative error of the derivatives
+constexpr double kFdFloor = 1.0e-6;      // scale below which an entry counts as zero
+constexpr int kTrials = 4;               // random configurations per scene
+
+struct LoadedPlugins {
+  rhizo::PluginManager manager;
+  std::vector<std::string> warnings;
+  std::string error;
+};
+
+LoadedPlugins& plugins() {
+  static LoadedPlugins loaded = [] {
+    LoadedPlugins p;
+    try {
+      p.warnings = p.manager.load_directories({RHIZO_BUILD_PLUGIN_DIR});
+    } catch (const std::exception& e) {
+      p.error = e.what();
+    }
+    return p;
+  }();
+  return loaded;
+}
+
+std::vector<std::string> scheme_names() { return plugins().manager.names(rhizo::PluginKind::contact_scheme); }
+
+// --- the configurations ------------------------------------------------------
+
+enum class SceneKind { segments_plane_strain, segments_axisymmetric, quad4, tri3 };
+
+const char* scene_name(SceneKind k) {
+  switch (k) {
+    case SceneKind::segments_plane_strain: return "segments_plane_strain";
+    case SceneKind::segments_axisymmetric: return "segments_axisymmetric";
+    case SceneKind::quad4: return "quad4";
+    case SceneKind::tri3: return "tri3";
+  }
+  return "?";
+}
+
+Geometry scene_geometry(SceneKind k) {
+  switch (k) {
+    case SceneKind::segments_plane_strain: return Geometry::plane_strain;
+    case SceneKind::segments_axisymmetric: return Geometry::axisymmetric;
+    default: return Geometry::solid;
+  }
+}
+
+/// A random configuration of `kind`. The master surface faces +y (2-D) or +z
+/// (3-D), the slave nodes lie within a few hundredths of it, some in
+/// penetration; every node's start-of-step position differs from its current
+/// one by up to 0.03 in each direction.
+ContactScene make_scene(SceneKind kind, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  ContactScene sc;
+  sc.geometry = scene_geometry(kind);
+  if (kind == SceneKind::segments_plane_strain || kind == SceneKind::segments_axisymmetric) {
+    const double r0 = kind == SceneKind::segments_axisymmetric ? 2.0 : 0.0;  // axis at x = 0
+    // Master body below: the polyline runs in -x, so its outward normal is +y.
+    for (int i = 0; i < 4; ++i) sc.add_master({r0 + 1.5 - i + 0.1 * u(rng), 0.15 * u(rng), 0.0});
+    sc.facets = {0, 1, 1, 2, 2, 3};
+    for (double x : {0.0, 1.0, -1.0, 0.45})
+      sc.add_slave({r0 + x + 0.15 * u(rng), 0.04 * u(rng) + 0.01, 0.0}, 0.1 + 0.05 * u(rng));
+  } else if (kind == SceneKind::quad4) {
+    sc.dim = 3;
+    sc.nodes_per_facet = 4;
+    const double corner[4][2] = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};  // counter-clockwise seen from +z
+    for (const auto& c : corner) sc.add_master({c[0] + 0.15 * u(rng), c[1] + 0.15 * u(rng), 0.15 * u(rng)});
+    sc.facets = {0, 1, 2, 3};
+    sc.add_slave({0.2 + 0.2 * u(rng), -0.1 + 0.2 * u(rng), 0.04 * u(rng) + 0.01});
+    sc.add_slave({-0.4 + 0.2 * u(rng), 0.5 + 0.2 * u(rng), 0.04 * u(rng) - 0.01});
+  } else {
+    sc.dim = 3;
+    sc.nodes_per_facet = 3;
+    sc.add_master({0.1 * u(rng), 0.1 * u(rng), 0.1 * u(rng)});
+    sc.add_master({1.2 + 0.1 * u(rng), 0.1 * u(rng), 0.1 * u(rng)});
+    sc.add_master({0.1 + 0.1 * u(rng), 1.1 + 0.1 * u(rng), 0.1 * u(rng)});
+    sc.facets = {0, 1, 2};
+    sc.add_slave({0.35 + 0.1 * u(rng), 0.3 + 0.1 * u(rng), 0.04 * u(rng) + 0.01});
+    sc.add_slave({0.6 + 0.1 * u(rng), 0.2 + 0.1 * u(rng), 0.04 * u(rng) - 0.01});
+  }
+  const auto move = [&](std::vector<Vec3>& x, std::vector<Vec3>& x_old) {
+    for (std::size_t k = 0; k < x.size(); ++k) {
+      x_old[k] = x[k];
+      for (int i = 0; i < sc.dim; ++i) x_old[k][i] -= 0.03 * u(rng);
+    }
+  };
+  move(sc.slave_x, sc.slave_x_old);
+  move(sc.master_x, sc.master_x_old);
+  sc.build();
+  return sc;
+}
+
+/// The carried tangent of trial t: none for even t, a fixed direction near
+/// the surface's first tangent otherwise.
+Vec3 reference_tangent(const ContactScene& sc, int trial) {
+  if (trial % 2 == 0) return Vec3::Zero();
+  return sc.dim == 2 ? Vec3(-0.995, 0.0998, 0.0).normalized() : Vec3(0.8, 0.55, 0.2).normalized();
+}
+
+std::vector<SceneKind> scenes_for(const ContactScheme& scheme) {
+  std::vector<SceneKind> out;
+  for (SceneKind k : {SceneKind::segments_plane_strain, SceneKind::segments_axisymmetric, SceneKind::quad4,
+                      SceneKind::tri3})
+    if (scheme.supports(scene_geometry(k))) out.push_back(k);
+  return out;
+}
+
+// --- comparisons -------------------------------------------------------------
+
+double relative_error(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B) {
+  const double scale = std::max({A.cwiseAbs().maxCoeff(), B.cwiseAbs().maxCoeff(), kFdFloor});
+  return (A - B).cwiseAbs().maxCoeff() / scale;
+}
+
+Eigen::Vector3d values(const ContactKinematics& k) {
+  return {k.gap, k.slip_increment[0], k.slip_increment[1]};
+}
+
+// --- one scheme at a time ----------------------------------------------------
+
+class ContactSchemeContract : public ::testing::TestWithParam<std::string> {
+protected:
+  void SetUp() override {
+    entry_ = plugins().manager.find(rhizo::PluginKind::contact_scheme, GetParam());
+    ASSERT_NE(entry_, nullptr) << "contact scheme '" << GetParam() << "' vanished from the registry";
+    const std::map<std::string, rhizo::Parameters::Value> none;
+    scheme_ = plugins().manager.make_contact_scheme(GetParam(), rhizo::contract::make_parameters(entry_->schema, none));
+    ASSERT_NE(scheme_, nullptr);
+  }
+
+  /// Calls `check(scene, slave, pairing, kinematics)` for every paired slave
+  /// node of every random configuration the scheme supports; fails if a
+  /// configuration has no paired node at all.
+  template <class Check>
+  void for_each_point(Check check) {
+    for (SceneKind kind : scenes_for(*scheme_)) {
+      for (int trial = 0; trial < kTrials; ++trial) {
+        ContactScene sc = make_scene(kind, 1000u * static_cast<unsigned>(kind) + static_cast<unsigned>(trial));
+        int n_paired = 0;
+        for (int s = 0; s < static_cast<int>(sc.slave_x.size()); ++s) {
+          SCOPED_TRACE(std::string(scene_name(kind)) + " trial " + std::to_string(trial) + " slave " +
+                       std::to_string(s));
+          ContactPairing pairing;
+          pairing.reference_tangent = reference_tangent(sc, trial);
+          scheme_->pair(sc.surfaces(), s, pairing);
+          if (pairing.facet < 0) continue;
+          ContactKinematics k;
+          if (!scheme_->kinematics(sc.surfaces(), s, pairing, k)) continue;
+          ++n_paired;
+          check(sc, s, pairing, k);
+        }
+        EXPECT_GT(n_paired, 0) << scene_name(kind) << " trial " << trial << ": no slave node was paired";
+      }
+    }
+  }
+
+  const rhizo::PluginEntry* entry_ = nullptr;
+  std::shared_ptr<const ContactScheme> scheme_;
+};
+
+TEST_P(ContactSchemeContract, SchemaIsDocumented) {
+  const rhizo::ParameterSchema& schema = entry_->schema;
+  EXPECT_FALSE(schema.description().empty()) << "the schema needs a one-line description";
+  for (const rhizo::ParameterSpec& spec : schema.specs()) {
+    EXPECT_FALSE(spec.doc.empty()) << "'" << spec.name << "' has no doc string";
+    EXPECT_FALSE(spec.units.empty() && spec.type == rhizo::ParameterType::real) << "'" << spec.name << "' has no units";
+    if (!spec.required && spec.type == rhizo::ParameterType::real) {
+      EXPECT_TRUE(spec.range.contains(std::get<double>(spec.default_value)))
+          << "default of '" << spec.name << "' is outside " << spec.range.to_string();
+    }
+  }
+}
+
+TEST_P(ContactSchemeContract, DerivativesMatchFiniteDifferences) {
+  for_each_point([&](ContactScene& sc, int s, const ContactPairing& pairing, const ContactKinematics& k) {
+    const int dim = sc.dim, n_dofs = k.n_nodes * dim;
+    ASSERT_GE(k.n_nodes, 2);
+    ASSERT_LE(n_dofs, rhizo::kMaxContactDofs);
+    Eigen::MatrixXd J_fd(3, n_dofs);
+    std::array<Eigen::MatrixXd, 3> H_fd;
+    for (auto& H : H_fd) H.resize(n_dofs, n_dofs);
+    for (int j = 0; j < n_dofs; ++j) {
+      const ContactNode node = k.nodes[static_cast<std::size_t>(j / dim)];
+      double& x = sc.coordinate(node, j % dim);
+      const double x0 = x;
+      ContactKinematics side[2];
+      for (int sign = 0; sign < 2; ++sign) {
+        x = x0 + (sign == 0 ? kFdStep : -kFdStep);
+        ASSERT_TRUE(scheme_->kinematics(sc.surfaces(), s, pairing, side[sign])) << "perturbed dof " << j;
+      }
+      x = x0;
+      J_fd.col(j) = (values(side[0]) - values(side[1])) / (2.0 * kFdStep);
+      for (int q = 0; q < 3; ++q)
+        H_fd[static_cast<std::size_t>(q)].col(j) =
+            (side[0].jacobian.row(q).head(n_dofs) - side[1].jacobian.row(q).head(n_dofs)).transpose() /
+            (2.0 * kFdStep);
+    }
+    const Eigen::MatrixXd J = k.jacobian.leftCols(n_dofs);
+    const char* row_name[3] = {"g_N", "dg_T1", "dg_T2"};
+    for (int q = 0; q < 3; ++q) {
+      EXPECT_LT(relative_error(J.row(q), J_fd.row(q)), kFdTolerance)
+          << "d" << row_name[q] << "/du\nanalytic " << J.row(q) << "\nfd       " << J_fd.row(q);
+      const Eigen::MatrixXd H = k.hessian[static_cast<std::size_t>(q)].topLeftCorner(n_dofs, n_dofs);
+      EXPECT_LT(relative_error(H, H_fd[static_cast<std::size_t>(q)]), kFdTolerance)
+          << "d2" << row_name[q] << "/du2\nanalytic\n" << H << "\nfd\n" << H_fd[static_cast<std::size_t>(q)];
+      EXPECT_EQ(k.jacobian.row(q).tail(rhizo::kMaxContactDofs - n_dofs).cwiseAbs().maxCoeff(), 0.0);
+    }
+    if (dim == 2) {
+      EXPECT_EQ(k.jacobian.row(2).cwiseAbs().maxCoeff(), 0.0) << "no second tangent in 2-D";
+    }
+  });
+}
+
+TEST_P(ContactSchemeContract, FrameAndPointAreConsistent) {
+  for_each_point([&](ContactScene& sc, int s, const ContactPairing& pairing, const ContactKinematics& k) {
+    EXPECT_EQ(k.nodes[0].side, ContactNode::slave);
+    EXPECT_EQ(k.nodes[0].index, s);
+    for (int a = 1; a < k.n_nodes; ++a) EXPECT_EQ(k.nodes[static_cast<std::size_t>(a)].side, ContactNode::master);
+    EXPECT_EQ(k.area, sc.slave_area[static_cast<std::size_t>(s)]);
+    EXPECT_EQ(k.n_tangential, sc.dim - 1);
+    EXPECT_NEAR(k.normal.norm(), 1.0, 1e-12);
+    EXPECT_NEAR(k.tangent[0].norm(), 1.0, 1e-12);
+    EXPECT_NEAR(k.tangent[0].dot(k.normal), 0.0, 1e-12);
+    if (sc.dim == 3) {
+      EXPECT_NEAR(k.tangent[1].norm(), 1.0, 1e-12);
+      EXPECT_NEAR(k.tangent[1].dot(k.normal), 0.0, 1e-12);
+      EXPECT_NEAR(k.tangent[1].dot(k.tangent[0]), 0.0, 1e-12);
+      EXPECT_NEAR(k.normal.cross(k.tangent[0]).dot(k.tangent[1]), 1.0, 1e-12) << "right-handed (n, t1, t2)";
+    } else {
+      EXPECT_EQ(k.normal[2], 0.0);
+      EXPECT_EQ(k.tangent[0][2], 0.0);
+      EXPECT_EQ(k.slip_increment[1], 0.0);
+    }
+    const Vec3& t = pairing.reference_tangent;
+    if (t.norm() > 0.0) {
+      const Vec3 expected = (t - t.dot(k.normal) * k.normal).normalized();
+      EXPECT_LT((k.tangent[0] - expected).norm(), 1e-12) << "tangent 1 must follow the carried reference tangent";
+    }
+  });
+}
+
+TEST_P(ContactSchemeContract, NoMotionGivesNoSlip) {
+  for (SceneKind kind : scenes_for(*scheme_)) {
+    for (int trial = 0; trial < kTrials; ++trial) {
+      ContactScene sc = make_scene(kind, 7u + 1000u * static_cast<unsigned>(kind) + static_cast<unsigned>(trial));
+      sc.slave_x_old = sc.slave_x;
+      sc.master_x_old = sc.master_x;
+      int n_paired = 0;
+      for (int s = 0; s < static_cast<int>(sc.slave_x.size()); ++s) {
+        ContactPairing pairing;
+        pairing.reference_tangent = reference_tangent(sc, trial);
+        scheme_->pair(sc.surfaces(), s, pairing);
+        ContactKinematics k;
+        if (pairing.facet < 0 || !scheme_->kinematics(sc.surfaces(), s, pairing, k)) continue;
+        ++n_paired;
+        EXPECT_EQ(k.slip_increment[0], 0.0) << scene_name(kind) << " slave " << s;
+        EXPECT_EQ(k.slip_increment[1], 0.0) << scene_name(kind) << " slave " << s;
+      }
+      EXPECT_GT(n_paired, 0) << scene_name(kind);
+    }
+  }
+}
+
+TEST_P(ContactSchemeContract, RigidMasterMotionPlusSlaveMotion) {
+  std::mt19937 rng(42);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (SceneKind kind : scenes_for(*scheme_)) {
+    for (int trial = 0; trial < kTrials; ++trial) {
+      ContactScene sc = make_scene(kind, 13u + 1000u * static_cast<unsigned>(kind) + static_cast<unsigned>(trial));
+      // The step: the master translated by c, each slave node by c + δ_s.
+      Vec3 c = Vec3::Zero(), delta = Vec3::Zero();
+      for (int i = 0; i < sc.dim; ++i) c[i] = 0.05 * u(rng);
+      for (std::size_t m = 0; m < sc.master_x.size(); ++m) sc.master_x_old[m] = sc.master_x[m] - c;
+      int n_paired = 0;
+      for (int s = 0; s < static_cast<int>(sc.slave_x.size()); ++s) {
+        for (int i = 0; i < sc.dim; ++i) delta[i] = 0.02 * u(rng);
+        sc.slave_x_old[static_cast<std::size_t>(s)] = sc.slave_x[static_cast<std::size_t>(s)] - c - delta;
+        ContactPairing pairing;
+        pairing.reference_tangent = reference_tangent(sc, trial);
+        scheme_->pair(sc.surfaces(), s, pairing);
+        ContactKinematics k;
+        if (pairing.facet < 0 || !scheme_->kinematics(sc.surfaces(), s, pairing, k)) continue;
+        ++n_paired;
+        for (int a = 0; a < sc.dim - 1; ++a)
+          EXPECT_NEAR(k.slip_increment[a], k.tangent[static_cast<std::size_t>(a)].dot(delta), 1e-14)
+              << scene_name(kind) << " slave " << s << " tangent " << a;
+      }
+      EXPECT_GT(n_paired, 0) << scene_name(kind);
+    }
+  }
+}
+
+std::string test_name(const ::testing::TestParamInfo<std::string>& info) { return info.param; }
+
+INSTANTIATE_TEST_SUITE_P(Registered, ContactSchemeContract, ::testing::ValuesIn(scheme_names()), test_name);
+GTEST_ALLOW_UNINSTANTIATED_PARAMETERIZED_TEST(ContactSchemeContract);
+
+// The registry itself: the built-in schemes are there (otherwise the suite
+// above would silently be empty).
+TEST(ContactSchemeRegistry, BuiltInSchemesAreRegistered) {
+  ASSERT_TRUE(plugins().error.empty()) << "loading " << RHIZO_BUILD_PLUGIN_DIR << ": " << plugins().error;
+  const std::vector<std::string> names = scheme_names();
+  for (const char* expected : {"nts", "nts_stabilised"})
+    EXPECT_NE(std::find(names.begin(), names.end(), expected), names.end())
+        << "'" << expected << "' is not registered from " << RHIZO_BUILD_PLUGIN_DIR;
+}
+
+}  // namespace
