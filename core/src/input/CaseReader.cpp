@@ -102,11 +102,18 @@ void apply_override(YAML::Node& root, const std::string& spec, Diagnostics& diag
         return;
       }
       if (!cur[key]) {
+        // A missing key that looks like a misspelling of a present one is an
+        // error; otherwise the map is created (the reader then validates the
+        // new keys like any other, with "did you mean").
         std::vector<std::string> keys;
         for (auto it = cur.begin(); it != cur.end(); ++it) keys.push_back(it->first.as<std::string>());
-        diag.error(cli, "'" + path + "': no key '" + key + "'" + (walked.empty() ? "" : " in '" + walked + "'") +
-                            did_you_mean(key, keys));
-        return;
+        const std::string hint = did_you_mean(key, keys);
+        if (!hint.empty()) {
+          diag.error(cli, "'" + path + "': no key '" + key + "'" + (walked.empty() ? "" : " in '" + walked + "'") +
+                              hint);
+          return;
+        }
+        cur[key] = YAML::Node(YAML::NodeType::Map);
       }
       chain.push_back(cur[key]);
     } else {
@@ -165,6 +172,7 @@ bool read_mesh(const std::string& file, const YAML::Node& node, Geometry geometr
       ok = false;
     } else {
       bool first = true;
+      std::vector<Mesh> separate;  // blocks with share_nodes: false
       for (std::size_t i = 0; i < gen.size(); ++i) {
         MapReader g(file, gen[i], "mesh.generate[" + std::to_string(i) + "]", diag);
         if (!g.valid()) {
@@ -199,6 +207,9 @@ bool read_mesh(const std::string& file, const YAML::Node& node, Geometry geometr
           size = number_list(g, "size", n, n, true);
         }
         auto cells = number_list(g, "cells", n, n, true);
+        // A body that touches another across a contact surface keeps its own
+        // nodes there: `share_nodes: false`.
+        const bool share = g.flag("share_nodes", true).value();
         const auto element = g.text("element", box ? "hex8" : "quad4", false,
                                     box ? std::vector<std::string>{"hex8", "tet4"}
                                         : std::vector<std::string>{"quad4", "tri3"});
@@ -261,11 +272,22 @@ bool read_mesh(const std::string& file, const YAML::Node& node, Geometry geometr
             }
           }
         }
-        if (first) {
+        if (!share) {
+          separate.push_back(std::move(part));
+        } else if (first) {
           mesh = std::move(part);
           first = false;
         } else {
           merge_into(mesh, part);
+        }
+      }
+      // Blocks with their own nodes join last, so no later block shares them.
+      for (const Mesh& part : separate) {
+        if (first) {
+          mesh = part;
+          first = false;
+        } else {
+          merge_into(mesh, part, false);
         }
       }
     }
@@ -778,6 +800,7 @@ static Model read_case_impl(const std::string& path, const CaseOptions& options,
     model.newton.max_iterations = n.integer("max_iterations", 25, Range::closed(1, 1000)).value();
     model.newton.line_search = n.flag("line_search", true).value();
     model.newton.displacement_tolerance = n.real("displacement_tolerance", 1e-10, Range::open(0, 1)).value();
+    model.newton.stick_iterations = n.integer("stick_iterations", 8, Range::closed(0, 1000)).value();
     n.finish();
     MapReader l(file, r.get("linear"), "solver.linear", diag);
     LinearSolverSettings& ls = model.linear;

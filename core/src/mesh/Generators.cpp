@@ -266,7 +266,7 @@ std::vector<int> remapped(const std::vector<int>& ids, const std::vector<int>& m
 
 }  // namespace
 
-void merge_into(Mesh& a, const Mesh& b) {
+void merge_into(Mesh& a, const Mesh& b, bool share_nodes) {
   if (a.nodes.empty() && a.blocks.empty()) {
     a = b;
     return;
@@ -292,7 +292,7 @@ void merge_into(Mesh& a, const Mesh& b) {
   {
     const NodeGrid grid(a.nodes, lo, tol);
     for (std::size_t i = 0; i < b.nodes.size(); ++i) {
-      const int shared = grid.find(b.nodes[i]);
+      const int shared = share_nodes ? grid.find(b.nodes[i]) : -1;
       if (shared >= 0) {
         map[i] = shared;
       } else {

@@ -28,8 +28,9 @@ Solver::Solver(Problem& problem, const Communicator& comm, bool verbose)
 }
 
 bool Solver::newton(int step, double time, double dt, std::vector<double>& residuals, int& iterations,
-                    std::string& why) {
+                    std::string& why, int max_iterations, bool abort_on_growth) {
   const NewtonSettings& ns = problem_.model().newton;
+  if (max_iterations <= 0) max_iterations = ns.max_iterations;
   residuals.clear();
   iterations = 0;
   problem_.apply_constraints(step, time);
@@ -46,7 +47,7 @@ bool Solver::newton(int step, double time, double dt, std::vector<double>& resid
   force_scale_ = std::max(force_scale_, r);
   const double r0 = force_scale_;
   std::vector<double> du, u_prev;
-  for (int it = 1; it <= ns.max_iterations; ++it) {
+  for (int it = 1; it <= max_iterations; ++it) {
     if (!std::isfinite(r)) {
       why = "non-finite residual";
       return false;
@@ -84,6 +85,10 @@ bool Solver::newton(int step, double time, double dt, std::vector<double>& resid
     }
     r = problem_.residual_norm();
     residuals.push_back(r);
+    if (abort_on_growth && it >= 2 && r > residuals[residuals.size() - 2]) {
+      why = "residual grows";
+      return false;
+    }
     // Correction test: once the Newton correction is below the round-off of
     // the solution itself, further iterations cannot improve it (the residual
     // then sits on its floor, ~ eps |X| ||K||, which a relative force test may
@@ -103,7 +108,7 @@ bool Solver::newton(int step, double time, double dt, std::vector<double>& resid
                    lr.method.c_str(), lr.iterations);
   }
   if (std::isfinite(r) && (r <= ns.absolute_tolerance || r <= ns.relative_tolerance * r0)) return true;
-  why = "no convergence in " + std::to_string(ns.max_iterations) + " iterations";
+  why = "no convergence in " + std::to_string(max_iterations) + " iterations";
   return false;
 }
 
@@ -128,21 +133,30 @@ RunReport Solver::run(const Observer& on_increment) {
       // Two-phase contact iteration (design §4; thesis §2.1, §2.3): first every
       // point in contact sticks; from that equilibrium, the friction law
       // applies and Newton iterates again. Without contact, one phase.
+      // The stick phase is a predictor: where the true state slips, forcing
+      // stick can load the interface far beyond its strength and make points
+      // chatter open/closed (a 2-cycle). So it gets a budget of
+      // newton.stick_iterations and stops early once its residual grows; if it
+      // does not converge, the slip phase starts from the start of the
+      // increment instead. stick_iterations: 0 skips the stick phase.
       problem_.begin_increment();
       bool ok = false;
       if (problem_.has_contact()) {
-        problem_.set_force_stick(true);
-        ok = newton(s, t_new, dt_try, residuals, iterations, why);
-        if (!ok) why = "stick phase: " + why;
-        problem_.set_force_stick(false);
-        if (ok) {
-          std::vector<double> r2;
-          int it2 = 0;
-          ok = newton(s, t_new, dt_try, r2, it2, why);
-          if (!ok) why = "slip phase: " + why;
-          iterations += it2;
-          residuals.insert(residuals.end(), r2.begin(), r2.end());
+        std::string why_stick;
+        bool stick_ok = true;
+        if (model.newton.stick_iterations > 0) {
+          problem_.set_force_stick(true);
+          stick_ok = newton(s, t_new, dt_try, residuals, iterations, why_stick, model.newton.stick_iterations,
+                            /*abort_on_growth=*/true);
+          problem_.set_force_stick(false);
         }
+        if (!stick_ok) problem_.restore();
+        std::vector<double> r2;
+        int it2 = 0;
+        ok = newton(s, t_new, dt_try, r2, it2, why);
+        if (!ok) why = "slip phase: " + why + (stick_ok ? "" : " (stick phase: " + why_stick + ")");
+        iterations += it2;
+        residuals.insert(residuals.end(), r2.begin(), r2.end());
       } else {
         ok = newton(s, t_new, dt_try, residuals, iterations, why);
       }

@@ -50,7 +50,9 @@ Mesh generate_box(const BoxSpec& spec);
 /// Merges b into a: shares coincident nodes, concatenates blocks and sets
 /// (sets with equal names are united; so are blocks with equal names, which
 /// must have the same cell type, else MeshError). Merging into an empty mesh
-/// copies b; meshes of different dimensions cannot be merged.
-void merge_into(Mesh& a, const Mesh& b);
+/// copies b; meshes of different dimensions cannot be merged. With
+/// share_nodes = false, b keeps its own nodes even where they coincide with
+/// a's (two bodies in contact, touching along a surface).
+void merge_into(Mesh& a, const Mesh& b, bool share_nodes = true);
 
 }  // namespace rhizo

@@ -125,6 +125,9 @@ struct NewtonSettings {
   /// Converged also when max|du| <= displacement_tolerance * max|u| (or 1e-13
   /// of the model size): the correction is at the round-off of the solution.
   double displacement_tolerance = 1e-10;
+  /// Iteration budget of the stick phase of the two-phase contact iteration
+  /// (design §4); past it, the slip phase starts from the start of the increment.
+  int stick_iterations = 8;
 };
 
 struct TimeStepSettings {

@@ -55,8 +55,10 @@ public:
 private:
   /// One Newton solve from the last converged state to time t. Returns true on
   /// convergence; fills `residuals` and `iterations`.
+  /// max_iterations <= 0: newton.max_iterations. abort_on_growth: fail as
+  /// soon as the residual grows after the second iteration (stick phase).
   bool newton(int step, double time, double dt, std::vector<double>& residuals, int& iterations,
-              std::string& why);
+              std::string& why, int max_iterations = 0, bool abort_on_growth = false);
 
   Problem& problem_;
   const Communicator& comm_;
