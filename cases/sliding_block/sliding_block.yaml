@@ -52,4 +52,5 @@ output:
     - {name: n_contact, interface: block_on_base, quantity: n_contact}
     - {name: n_stick, interface: block_on_base, quantity: n_stick}
     - {name: n_slip, interface: block_on_base, quantity: n_slip}
-    - {name: ux, displacement: block_top, component: x}
+    - {name: ux_top, displacement: block_top, component: x}
+    - {name: ux_bottom, displacement: block_bottom, component: x}
