@@ -10,7 +10,7 @@
 //                                                  bilinear on [-1, 1]^2, Gmsh order
 //   facet normal   2-D  n = (a_y, -a_x) / |a|, a = x_2 - x_1 (master body on the left)
 //                  3-D  n = x̄,ξ1 × x̄,ξ2 / |x̄,ξ1 × x̄,ξ2| (facets counter-clockwise from outside)
-//   gap            g_N = (x_s - x̄(ξ)) · n          negative in penetration (Wriggers eq. 4.4)
+//   gap            g_N = (x_s - x̄(ξ)) · n          negative in penetration (Wriggers 2006 §4.3)
 //   frame          τ_1 = unit(t - (t·n) n), t = the pairing's reference tangent when it is
 //                  set and not nearly parallel to n, else t = x̄,ξ1;  τ_2 = n × τ_1 (3-D)
 //   slip increment dg_T,α = τ_α · [(x_s - x_s,old) - Σ_i N_i(ξ) (x_i - x_i,old)]
@@ -242,7 +242,7 @@ PointJets<N> evaluate_facet(const PointNodes& p, int dim, int nodes_per_facet, c
   std::array<JetVec3<N>, 4> xm;
   for (int k = 0; k < n_shape; ++k) xm[k] = position<N>(p, k + 1, dim);
   JetVec3<N> n;
-  if (dim == 2) {  // Wriggers eq. 4.4-4.6
+  if (dim == 2) {  // closest point on the segment, Wriggers 2006 §4.3
     const JetVec3<N> a = xm[1] - xm[0];
     r.xi = {dot(xs - xm[0], a) / dot(a, a), Jet<N>(0.0)};
     n[0] = a[1];

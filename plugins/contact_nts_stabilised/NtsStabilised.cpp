@@ -18,7 +18,11 @@
 // of the segments adjacent to m, the one whose projection has ξ ∈ [0, 1]
 // carries the point; at a tie the side indicator sign((x_s - x_m)·t_m) picks
 // it, t_m = the tangent at m. Hysteresis against ping-pong: while the previous
-// segment's projection stays in [-h, 1 + h], it is kept.
+// segment's projection stays in [-h, 1 + h], it is kept. Within that band the
+// segment is extrapolated past the vertex, so at a vertex where the surface
+// turns by θ the gap jumps by about h L sin θ when the node is re-paired
+// (measured in tests/unit/test_contact_schemes.cpp); hysteresis = 0 keeps g_N
+// and n continuous everywhere and suits masters with sharp vertices.
 //
 // 3-D (solid, tri3 or quad4 facets): the same pairing with the facet normal
 // (a smooth 3-D field would give ~17 nodes per point, more than a contact

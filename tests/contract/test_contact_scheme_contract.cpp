@@ -14,6 +14,10 @@
 //                             differences of kinematics() with the pairing held
 //                             fixed; relative error < 1e-6 row by row / matrix by
 //                             matrix; the columns beyond n_nodes * dim are zero.
+//   KinematicsDependOnlyOnThePointsNodes
+//                             moving any node that is not one of the point's
+//                             nodes leaves g_N and dg_T unchanged (so no
+//                             derivative is missing from J and H).
 //   FrameAndPointAreConsistent
 //                             slave node first, area = the slave's tributary area,
 //                             n_tangential = dim - 1, an orthonormal frame
@@ -256,6 +260,35 @@ TEST_P(ContactSchemeContract, DerivativesMatchFiniteDifferences) {
     }
     if (dim == 2) {
       EXPECT_EQ(k.jacobian.row(2).cwiseAbs().maxCoeff(), 0.0) << "no second tangent in 2-D";
+    }
+  });
+}
+
+TEST_P(ContactSchemeContract, KinematicsDependOnlyOnThePointsNodes) {
+  for_each_point([&](ContactScene& sc, int s, const ContactPairing& pairing, const ContactKinematics& k) {
+    const auto listed = [&](ContactNode::Side side, int index) {
+      for (int a = 0; a < k.n_nodes; ++a)
+        if (k.nodes[static_cast<std::size_t>(a)].side == side && k.nodes[static_cast<std::size_t>(a)].index == index)
+          return true;
+      return false;
+    };
+    for (int side = 0; side < 2; ++side) {
+      const int n = side == 0 ? static_cast<int>(sc.slave_x.size()) : static_cast<int>(sc.master_x.size());
+      for (int index = 0; index < n; ++index) {
+        const ContactNode node{side, index};
+        if (listed(ContactNode::Side(side), index)) continue;
+        for (int i = 0; i < sc.dim; ++i) {
+          double& x = sc.coordinate(node, i);
+          const double x0 = x;
+          x += 1e-3;
+          ContactKinematics moved;
+          ASSERT_TRUE(scheme_->kinematics(sc.surfaces(), s, pairing, moved));
+          x = x0;
+          EXPECT_EQ(values(moved), values(k))
+              << (side == 0 ? "slave" : "master") << " node " << index
+              << " is not a node of the point but moving it changes its kinematics";
+        }
+      }
     }
   });
 }

@@ -1,0 +1,241 @@
+// The node-to-segment contact schemes nts and nts_stabilised (design §5,
+// docs/theory/contact_schemes.md): the dead zone of the classic scheme at a
+// convex vertex and how the stabilised one closes it, the continuity of the
+// stabilised gap and normal across a vertex, identical kinematics on a flat
+// master, and the pairing hysteresis. The derivatives of both schemes are
+// checked by the contract tests (tests/contract/test_contact_scheme_contract.cpp).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+#include <string>
+
+#include "BuildTreePlugins.h"
+#include "contract/ContactScene.h"
+
+namespace {
+
+using rhizo::ContactKinematics;
+using rhizo::ContactPairing;
+using rhizo::ContactScheme;
+using rhizo::Vec3;
+using rhizo::contract::ContactScene;
+
+class ContactSchemes : public BuildTreePluginTest {
+protected:
+  static std::shared_ptr<const ContactScheme> scheme(const std::string& name, double hysteresis = 0.05) {
+    rhizo::Parameters p;
+    if (name == "nts_stabilised") p.set("hysteresis", hysteresis);
+    return manager_->make_contact_scheme(name, p);
+  }
+
+  /// Pairs slave node s from `previous` and returns its kinematics; fails the
+  /// test if the node is unpaired.
+  static ContactKinematics paired(const ContactScheme& scheme, const ContactScene& sc, int s,
+                                  ContactPairing& pairing) {
+    scheme.pair(sc.surfaces(), s, pairing);
+    ContactKinematics k;
+    EXPECT_GE(pairing.facet, 0) << "slave " << s << " is unpaired";
+    if (pairing.facet >= 0) {
+      EXPECT_TRUE(scheme.kinematics(sc.surfaces(), s, pairing, k));
+    }
+    return k;
+  }
+};
+
+/// Unit outward normal of a 2-D segment from a to b (master body on the left).
+Vec3 segment_normal(const Vec3& a, const Vec3& b) { return Vec3(b[1] - a[1], a[0] - b[0], 0.0).normalized(); }
+
+/// A convex vertex P1 between the segments P0-P1 and P1-P2 (master body
+/// below), not symmetric, so that its nodal normal differs from both segment
+/// normals and from the vertical.
+ContactScene convex_vertex() {
+  ContactScene sc;
+  sc.add_master({1.3, -0.4, 0.0});
+  sc.add_master({0.0, 0.0, 0.0});
+  sc.add_master({-0.8, -1.1, 0.0});
+  sc.facets = {0, 1, 1, 2};
+  sc.add_slave({0.0, 0.0, 0.0});
+  sc.build();
+  return sc;
+}
+
+Vec3 nodal_normal_at_vertex(const ContactScene& sc) {
+  return (segment_normal(sc.master_x[0], sc.master_x[1]) + segment_normal(sc.master_x[1], sc.master_x[2])).normalized();
+}
+
+TEST_F(ContactSchemes, ClassicLosesTheDeadZoneOfAConvexVertexStabilisedPairsItAlongTheNodalNormal) {
+  ContactScene sc = convex_vertex();
+  const Vec3 n_m = nodal_normal_at_vertex(sc);
+  for (double t : {0.08, 0.3}) {
+    SCOPED_TRACE("distance " + std::to_string(t));
+    sc.slave_x[0] = sc.master_x[1] + t * n_m;  // in the dead zone: between the two facet normals
+    sc.slave_x_old[0] = sc.slave_x[0];
+    ContactPairing classic;
+    scheme("nts")->pair(sc.surfaces(), 0, classic);
+    EXPECT_EQ(classic.facet, -1) << "the classic scheme should lose the node (its known defect)";
+
+    ContactPairing stabilised;
+    const ContactKinematics k = paired(*scheme("nts_stabilised"), sc, 0, stabilised);
+    EXPECT_NEAR(k.gap, t, 1e-12);
+    EXPECT_LT((k.normal - n_m).norm(), 1e-12);
+    EXPECT_EQ(stabilised.anchor, 1);
+  }
+  // Inside the master body below the vertex: a penetration of the same size.
+  sc.slave_x[0] = sc.master_x[1] - 0.01 * n_m;
+  ContactPairing stabilised;
+  EXPECT_NEAR(paired(*scheme("nts_stabilised"), sc, 0, stabilised).gap, -0.01, 1e-12);
+}
+
+TEST_F(ContactSchemes, StabilisedGapNormalAndSlipAreContinuousAcrossAVertex) {
+  ContactScene sc = convex_vertex();
+  const Vec3 n_m = nodal_normal_at_vertex(sc);
+  // A step in which every node moved, so the slip increment is not trivial.
+  sc.slave_x[0] = sc.master_x[1] + 0.05 * n_m;
+  sc.slave_x_old[0] = sc.slave_x[0] - Vec3(0.013, -0.004, 0.0);
+  sc.master_x_old = {sc.master_x[0] - Vec3(0.002, 0.001, 0.0), sc.master_x[1] - Vec3(-0.003, 0.002, 0.0),
+                     sc.master_x[2] - Vec3(0.001, -0.002, 0.0)};
+  sc.build();
+  const auto stabilised = scheme("nts_stabilised"), classic = scheme("nts");
+  ContactKinematics on[2], classic_on[2];
+  for (int f = 0; f < 2; ++f) {
+    ContactPairing pairing;
+    pairing.facet = f;
+    pairing.reference_tangent = Vec3(-1.0, 0.2, 0.0).normalized();
+    ASSERT_TRUE(stabilised->kinematics(sc.surfaces(), 0, pairing, on[f]));
+    ASSERT_TRUE(classic->kinematics(sc.surfaces(), 0, pairing, classic_on[f]));
+  }
+  EXPECT_NEAR(on[0].xi[0], 1.0, 1e-12);
+  EXPECT_NEAR(on[1].xi[0], 0.0, 1e-12);
+  EXPECT_LT(std::abs(on[0].gap - on[1].gap), 1e-12);
+  EXPECT_LT((on[0].normal - on[1].normal).norm(), 1e-12);
+  EXPECT_LT((on[0].tangent[0] - on[1].tangent[0]).norm(), 1e-12);
+  EXPECT_LT(std::abs(on[0].slip_increment[0] - on[1].slip_increment[0]), 1e-12);
+  // The classic normal jumps there by the angle between the facets.
+  EXPECT_GT((classic_on[0].normal - classic_on[1].normal).norm(), 0.5);
+
+  // Along a path across the vertex the stabilised pairing never loses the
+  // node and gap and normal change continuously; the classic one loses it.
+  // Without hysteresis: a kept segment is extrapolated beyond the vertex, and
+  // at this sharp (71 degree) vertex the gap then jumps by 0.077 when the node
+  // is re-paired at xi = 1 + h with h = 0.05 (docs/theory/contact_schemes.md §4.1).
+  const auto no_hysteresis = scheme("nts_stabilised", 0.0);
+  const double dx = 1e-3;
+  const Vec3 tangent(-n_m[1], n_m[0], 0.0);
+  ContactPairing pairing, classic_pairing;
+  ContactKinematics last;
+  int n_lost_classic = 0;
+  for (int i = 0; i <= 200; ++i) {
+    sc.slave_x[0] = sc.master_x[1] + 0.05 * n_m + (-0.1 + i * dx) * tangent;
+    const ContactKinematics k = paired(*no_hysteresis, sc, 0, pairing);
+    if (i > 0) {
+      EXPECT_LT(std::abs(k.gap - last.gap), 2.0 * dx) << "step " << i;
+      EXPECT_LT((k.normal - last.normal).norm(), 0.05) << "step " << i;
+    }
+    last = k;
+    classic->pair(sc.surfaces(), 0, classic_pairing);
+    n_lost_classic += classic_pairing.facet < 0;
+  }
+  EXPECT_GT(n_lost_classic, 10);
+}
+
+TEST_F(ContactSchemes, FlatMasterGivesTheClassicKinematics) {
+  // A straight master line at 20 degrees with unequal segments, master body below.
+  const double c = std::cos(0.35), s = std::sin(0.35);
+  const auto on_line = [&](double u, double v) { return Vec3(c * u - s * v, s * u + c * v, 0.0); };
+  ContactScene sc;
+  for (double u : {2.0, 1.1, -0.3, -1.0}) sc.add_master(on_line(u, 0.0));
+  sc.facets = {0, 1, 1, 2, 2, 3};
+  for (double u : {1.6, 0.7, 0.1, -0.7}) sc.add_slave(on_line(u, 0.03));
+  sc.add_slave(on_line(0.4, -0.02));
+  for (std::size_t k = 0; k < sc.slave_x.size(); ++k)
+    sc.slave_x_old[k] = sc.slave_x[k] - Vec3(0.01 * k, -0.003 * k, 0.0);
+  for (std::size_t k = 0; k < sc.master_x.size(); ++k)
+    sc.master_x_old[k] = sc.master_x[k] - Vec3(-0.002 * k, 0.001, 0.0);
+  sc.build();
+  const auto stabilised = scheme("nts_stabilised"), classic = scheme("nts");
+  for (int i = 0; i < static_cast<int>(sc.slave_x.size()); ++i) {
+    SCOPED_TRACE("slave " + std::to_string(i));
+    ContactPairing p_classic, p_stabilised;
+    const ContactKinematics a = paired(*classic, sc, i, p_classic);
+    const ContactKinematics b = paired(*stabilised, sc, i, p_stabilised);
+    EXPECT_EQ(p_classic.facet, p_stabilised.facet);
+    EXPECT_NEAR(a.gap, b.gap, 1e-12);
+    EXPECT_LT((a.normal - b.normal).norm(), 1e-12);
+    EXPECT_LT((a.tangent[0] - b.tangent[0]).norm(), 1e-12);
+    EXPECT_NEAR(a.slip_increment[0], b.slip_increment[0], 1e-12);
+    EXPECT_NEAR(a.xi[0], b.xi[0], 1e-12);
+    EXPECT_NEAR(std::abs(a.gap), 0.03, 0.011);
+  }
+}
+
+TEST_F(ContactSchemes, HysteresisKeepsTheFacetSlightlyBeyondItsEnd) {
+  ContactScene sc;
+  for (double x : {2.0, 1.0, 0.0, -1.0}) sc.add_master({x, 0.0, 0.0});
+  sc.facets = {0, 1, 1, 2, 2, 3};
+  sc.add_slave({0.975, 0.1, 0.0});  // ξ = 1.025 on facet 0, 0.025 on facet 1
+  sc.build();
+
+  const auto pair_from = [&](const ContactScheme& scheme, int previous) {
+    ContactPairing p;
+    p.facet = previous;
+    p.xi = {1.0, 0.0};
+    scheme.pair(sc.surfaces(), 0, p);
+    return p;
+  };
+  const auto stabilised = scheme("nts_stabilised");  // h = 0.05
+  const ContactPairing kept = pair_from(*stabilised, 0);
+  EXPECT_EQ(kept.facet, 0);
+  EXPECT_NEAR(kept.xi[0], 1.025, 1e-12);
+  ContactKinematics k;
+  ASSERT_TRUE(stabilised->kinematics(sc.surfaces(), 0, kept, k));
+  EXPECT_NEAR(k.gap, 0.1, 1e-12);
+  EXPECT_NEAR(k.xi[0], 1.025, 1e-12);
+  EXPECT_EQ(pair_from(*stabilised, -1).facet, 1) << "a fresh pairing takes the facet that contains the projection";
+  EXPECT_EQ(pair_from(*scheme("nts_stabilised", 0.0), 0).facet, 1) << "no hysteresis";
+  EXPECT_EQ(pair_from(*scheme("nts"), 0).facet, 1) << "the classic scheme has no hysteresis";
+
+  sc.slave_x[0] = {0.9, 0.1, 0.0};  // ξ = 1.1 on facet 0: beyond h
+  EXPECT_EQ(pair_from(*stabilised, 0).facet, 1);
+}
+
+TEST_F(ContactSchemes, HysteresisIsAnOptionalParameterInAHalfUnitRange) {
+  const rhizo::PluginEntry* e = manager_->find(rhizo::PluginKind::contact_scheme, "nts_stabilised");
+  ASSERT_NE(e, nullptr);
+  const rhizo::ParameterSpec* h = e->schema.find("hysteresis");
+  ASSERT_NE(h, nullptr);
+  EXPECT_FALSE(h->required);
+  EXPECT_EQ(std::get<double>(h->default_value), 0.05);
+  EXPECT_TRUE(h->range.contains(0.0));
+  EXPECT_TRUE(h->range.contains(0.5));
+  EXPECT_FALSE(h->range.contains(0.51));
+  const rhizo::PluginEntry* c = manager_->find(rhizo::PluginKind::contact_scheme, "nts");
+  ASSERT_NE(c, nullptr);
+  EXPECT_TRUE(c->schema.specs().empty());
+}
+
+TEST_F(ContactSchemes, StabilisedPairsAboveAConvexEdgeIn3D) {
+  // Two quad4 facets meeting at a ridge along y (x = 0, z = 0), master body below.
+  ContactScene sc;
+  sc.dim = 3;
+  sc.nodes_per_facet = 4;
+  sc.geometry = rhizo::Geometry::solid;
+  sc.add_master({-1.0, -1.0, -0.5});  // 0
+  sc.add_master({0.0, -1.0, 0.0});    // 1
+  sc.add_master({0.0, 1.0, 0.0});     // 2
+  sc.add_master({-1.0, 1.0, -0.5});   // 3
+  sc.add_master({1.0, -1.0, -0.5});   // 4
+  sc.add_master({1.0, 1.0, -0.5});    // 5
+  sc.facets = {0, 1, 2, 3, 1, 4, 5, 2};  // counter-clockwise seen from above
+  sc.add_slave({0.0, 0.2, 0.1});          // above the ridge: in both facets' dead zone
+  sc.build();
+  ContactPairing classic;
+  scheme("nts")->pair(sc.surfaces(), 0, classic);
+  EXPECT_EQ(classic.facet, -1);
+  ContactPairing stabilised;
+  const ContactKinematics k = paired(*scheme("nts_stabilised"), sc, 0, stabilised);
+  // The distance to the extended plane of either facet, 0.1 cos(atan 0.5).
+  EXPECT_NEAR(k.gap, 0.1 * 2.0 / std::sqrt(5.0), 1e-12);
+}
+
+}  // namespace
