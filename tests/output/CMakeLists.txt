@@ -1,6 +1,8 @@
 # The field output opens as a consistent XDMF/HDF5 pair: a unit test writes a
-# two-block mesh with two frames, then check_xdmf.py (python3 + h5py) reads the
-# XDMF, resolves every dataset it references and checks the shapes.
+# two-block mesh with two frames (and again with a contact interface grid),
+# then check_xdmf.py (python3 + h5py) reads the XDMF, resolves every dataset it
+# references and checks the shapes. A small contact run (contact_block.yaml)
+# checks the interface grid as `rhizo run` writes it.
 set(RHIZO_H5PY_PYTHON "")
 foreach(candidate /usr/bin/python3 python3)
   execute_process(COMMAND ${candidate} -c "import h5py" RESULT_VARIABLE rc OUTPUT_QUIET ERROR_QUIET)
@@ -17,4 +19,18 @@ if(RHIZO_H5PY_PYTHON)
   add_test(NAME output.xdmf_check COMMAND ${RHIZO_H5PY_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_xdmf.py
            ${dir}/TwoBlockMeshFrames/out/fields.xdmf --frames 2)
   set_tests_properties(output.xdmf_check PROPERTIES FIXTURES_REQUIRED output_xdmf LABELS unit)
+  add_test(NAME output.xdmf_interface_write COMMAND ${CMAKE_COMMAND} -E env RHIZO_OUTPUT_TEST_DIR=${dir}
+           $<TARGET_FILE:rhizo_unit_tests> --gtest_filter=FieldWriterTest.InterfacePointGrids)
+  set_tests_properties(output.xdmf_interface_write PROPERTIES FIXTURES_SETUP output_xdmf_interface LABELS unit)
+  add_test(NAME output.xdmf_interface_check COMMAND ${RHIZO_H5PY_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_xdmf.py
+           ${dir}/InterfacePointGrids/out/fields.xdmf --frames 2 --interfaces 1)
+  set_tests_properties(output.xdmf_interface_check PROPERTIES FIXTURES_REQUIRED output_xdmf_interface LABELS unit)
+
+  set(contact_dir ${CMAKE_CURRENT_BINARY_DIR}/output_contact)
+  add_test(NAME output.xdmf_contact_run
+           COMMAND $<TARGET_FILE:rhizo> run ${CMAKE_CURRENT_SOURCE_DIR}/contact_block.yaml --out ${contact_dir})
+  set_tests_properties(output.xdmf_contact_run PROPERTIES FIXTURES_SETUP output_contact LABELS cases)
+  add_test(NAME output.xdmf_contact_check COMMAND ${RHIZO_H5PY_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_xdmf.py
+           ${contact_dir}/fields.xdmf --frames 4 --interfaces 1)
+  set_tests_properties(output.xdmf_contact_check PROPERTIES FIXTURES_REQUIRED output_contact LABELS cases)
 endif()

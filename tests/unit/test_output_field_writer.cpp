@@ -4,7 +4,9 @@
 // a dataset of fields.h5 with exactly the shape it declares, attribute sizes
 // match the nodes or the cells of their grid, the stored values are those
 // given (symmetric tensors in XDMF's Tensor6 order, odd component counts split
-// into scalars), and the pair is consistent after every frame.
+// into scalars), and the pair is consistent after every frame. A contact
+// interface is its own Polyvertex grid over its points (the slave nodes at
+// their reference positions) with point data, in every frame.
 //
 // The XDMF is read with the small XML parser below and the HDF5 file with
 // rhizo::read_hdf5_dataset, so the test runs nothing external. With
@@ -217,7 +219,7 @@ struct XGrid {
   std::string name, topology;
   long long n_elements = 0;
   int nodes_per_element = 0;
-  std::string connectivity_path;
+  std::string connectivity_path, geometry_path;
   std::map<std::string, XAttribute> attributes;
 };
 struct XFrame {
@@ -278,11 +280,21 @@ std::vector<XFrame> read_xdmf(const fs::path& dir, long long n_nodes) {
       EXPECT_EQ(parse_dims(conn.attr("Dimensions")),
                 (std::vector<long long>{grid.n_elements, grid.nodes_per_element}));
       grid.connectivity_path = check_data_item(conn, dir, "Int");
+      // An element block shares all mesh nodes; an interface grid
+      // (Polyvertex) has one point per vertex.
+      const bool points = grid.topology == "Polyvertex";
+      const long long n_grid_nodes = points ? grid.n_elements : n_nodes;
+      if (points) {
+        EXPECT_EQ(grid.nodes_per_element, 1);
+      }
       const XmlNode& geom = g->one("Geometry");
       EXPECT_EQ(geom.attr("GeometryType"), "XYZ");
       const XmlNode& xyz = geom.one("DataItem");
-      EXPECT_EQ(parse_dims(xyz.attr("Dimensions")), (std::vector<long long>{n_nodes, 3}));
-      EXPECT_EQ(check_data_item(xyz, dir, "Float"), "/mesh/coordinates");
+      EXPECT_EQ(parse_dims(xyz.attr("Dimensions")), (std::vector<long long>{n_grid_nodes, 3}));
+      grid.geometry_path = check_data_item(xyz, dir, "Float");
+      if (!points) {
+        EXPECT_EQ(grid.geometry_path, "/mesh/coordinates");
+      }
       for (const XmlNode* a : g->all("Attribute")) {
         XAttribute attr;
         attr.name = a->attr("Name");
@@ -298,7 +310,7 @@ std::vector<XFrame> read_xdmf(const fs::path& dir, long long n_nodes) {
           EXPECT_EQ(attr.dims[1], n_comp.at(attr.type));
         }
         if (attr.center == "Node") {
-          EXPECT_EQ(attr.dims.at(0), n_nodes) << attr.name;
+          EXPECT_EQ(attr.dims.at(0), n_grid_nodes) << attr.name;
         } else if (attr.center == "Cell") {
           EXPECT_EQ(attr.dims.at(0), grid.n_elements) << attr.name;
         } else {
@@ -605,6 +617,91 @@ TEST_F(FieldWriterTest, UnwritableDirectoryNamesThePath) {
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("a_file"), std::string::npos) << e.what();
   }
+}
+
+/// Point fields of an interface as RunOutput writes them (2-D: one tangential
+/// component), values identifying the frame; status 0 open, 1 stick, 2 slip.
+rhizo::InterfaceFields interface_frame_fields(const std::string& name, int n_points, int k) {
+  FieldArray status{"status", 1, {}};
+  for (int i = 0; i < n_points; ++i) status.values.push_back((i + k) % 3);
+  return {name,
+          {make_field("displacement", 3, n_points, k), make_field("gap", 1, n_points, k),
+           make_field("normal_traction", 1, n_points, k), make_field("tangential_traction", 1, n_points, k),
+           make_field("slip", 1, n_points, k), status}};
+}
+
+TEST_F(FieldWriterTest, InterfacePointGrids) {
+  const Mesh mesh = two_block_mesh();
+  // "root/soil": the points on nodes 5, 3, 4 (point order is the interface's,
+  // not the mesh's); "empty": no points, stored but left out of the XDMF.
+  const std::vector<rhizo::InterfacePoints> interfaces = {{"root/soil", {5, 3, 4}}, {"empty", {}}};
+  const std::vector<double> times = {0.0, 0.5};
+  {
+    FieldWriter w((dir_ / "out").string(), mesh, interfaces);
+    for (int k = 0; k < 2; ++k) {
+      FieldFrame f = two_block_frame(k, times[k]);
+      f.interfaces = {interface_frame_fields("root/soil", 3, k), rhizo::InterfaceFields{"empty", {}}};
+      w.write(f);
+    }
+  }
+  const fs::path out = dir_ / "out";
+  EXPECT_EQ(h5_values(out, "/interfaces/root_soil/coordinates"), (std::vector<double>{2, 1, 0, 0, 1, 0, 1, 1, 0}));
+  EXPECT_EQ(h5_values(out, "/interfaces/root_soil/slave_nodes"), (std::vector<double>{5, 3, 4}));
+  EXPECT_EQ(h5_values(out, "/interfaces/root_soil/vertices"), (std::vector<double>{0, 1, 2}));
+  EXPECT_EQ(h5_shape(out, "/interfaces/empty/coordinates"), (std::vector<long long>{0, 3}));
+
+  const auto frames = read_xdmf(out, 7);
+  ASSERT_EQ(frames.size(), 2u);
+  for (int k = 0; k < 2; ++k) {
+    const XFrame& f = frames[k];
+    ASSERT_EQ(f.grids.size(), 3u);  // soil, root zone, interface_root/soil
+    const XGrid& g = f.grid("interface_root/soil");
+    EXPECT_EQ(g.topology, "Polyvertex");
+    EXPECT_EQ(g.n_elements, 3);
+    EXPECT_EQ(g.connectivity_path, "/interfaces/root_soil/vertices");
+    EXPECT_EQ(g.geometry_path, "/interfaces/root_soil/coordinates");
+    EXPECT_EQ(g.attributes.size(), 6u);  // only its own point data, no mesh nodal fields
+    const std::string fp = "/frames/" + std::to_string(k) + "/interfaces/root_soil/";
+    const rhizo::InterfaceFields given = interface_frame_fields("root/soil", 3, k);
+    for (const FieldArray& a : given.point) {
+      ASSERT_TRUE(g.attributes.count(a.name)) << a.name;
+      EXPECT_EQ(g.attributes.at(a.name).center, "Node");
+      EXPECT_EQ(g.attributes.at(a.name).type, a.n_components == 3 ? "Vector" : "Scalar");
+      EXPECT_EQ(g.attributes.at(a.name).path, fp + a.name);
+      EXPECT_EQ(h5_values(out, fp + a.name), a.values);
+    }
+    EXPECT_EQ(f.grid("soil").attributes.count("gap"), 0u);
+  }
+}
+
+TEST_F(FieldWriterTest, BadInterfacesThrow) {
+  const Mesh mesh = two_block_mesh();
+  try {
+    FieldWriter w(dir_.string(), mesh, {{"contact", {0, 7}}});
+    FAIL() << "expected std::invalid_argument";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("interface 'contact' point 1 is node 7, outside [0, 7)"), std::string::npos)
+        << e.what();
+  }
+  EXPECT_THROW(FieldWriter(dir_.string(), mesh, {{"contact", {0}}, {"contact", {1}}}), std::invalid_argument);
+
+  FieldWriter w(dir_.string(), mesh, {{"contact", {3, 4}}});
+  const auto expect_error = [&](FieldFrame f, const std::string& message) {
+    try {
+      w.write(f);
+      ADD_FAILURE() << "expected std::invalid_argument containing: " << message;
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find(message), std::string::npos) << e.what();
+    }
+  };
+  FieldFrame f = two_block_frame(0, 1.0);
+  f.interfaces = {interface_frame_fields("contakt", 2, 0)};
+  expect_error(f, "unknown interface 'contakt' (the writer has 'contact')");
+  f.interfaces = {interface_frame_fields("contact", 3, 0)};
+  expect_error(f, "interface 'contact' point field 'displacement' has 9 values, expected 2 x 3 = 6");
+  f.interfaces = {interface_frame_fields("contact", 2, 0), interface_frame_fields("contact", 2, 0)};
+  expect_error(f, "interface 'contact' given twice");
+  EXPECT_TRUE(read_xdmf(dir_, 7).empty());
 }
 
 TEST(OutputHdf5Read, MissingFileOrDatasetIsNullopt) {

@@ -8,7 +8,14 @@
 //         Geometry  -> fields.h5:/mesh/coordinates (XYZ, all nodes)
 //         Attribute Center="Node" -> fields.h5:/frames/<k>/nodal/<name>
 //         Attribute Center="Cell" -> fields.h5:/frames/<k>/<block>/<name>
+//       Grid "interface_<name>" (Uniform) + Time      one per contact interface
+//         Topology Polyvertex -> fields.h5:/interfaces/<i>/vertices
+//         Geometry  -> fields.h5:/interfaces/<i>/coordinates (its points only)
+//         Attribute Center="Node" -> fields.h5:/frames/<k>/interfaces/<i>/<name>
 // One grid per block is needed because a uniform grid holds one cell type.
+// An interface grid has its own points (the slave nodes), so its point data
+// (e.g. its "displacement" for Warp By Vector) is given per point, not per
+// mesh node.
 // Every block grid shares all nodes; ParaView draws only those its cells use.
 // Since the topology and geometry paths are the same in every frame, the
 // reader caches them and reads only the attributes when the time changes.
@@ -218,13 +225,16 @@ struct FrameRecord {
   int step = 0;
   int index = 0;
   std::vector<AttributeRecord> nodal;
-  std::vector<std::vector<AttributeRecord>> cell;  ///< per mesh block
+  std::vector<std::vector<AttributeRecord>> cell;   ///< per mesh block
+  std::vector<std::vector<AttributeRecord>> point;  ///< per contact interface
 };
 
 /// A dataset of a frame, validated and laid out, ready to be written.
 struct PlannedDataset {
-  std::string group;         ///< link name under /frames/<k>: "nodal" or a block group
+  std::string group;         ///< path under /frames/<k>: "nodal", a block group or "interfaces/<i>"
   std::string link;          ///< dataset name in that group
+  int block = -1;            ///< the block (cell data) or
+  int interface = -1;        ///< the interface (point data) it belongs to
   AttributeRecord record;    ///< without h5_path yet
   bool tensor6 = false;
   const double* data = nullptr;  ///< points into the frame, or into `owned`
@@ -305,6 +315,12 @@ struct FieldWriter::Impl {
     CellInfo cell;
     long long n_elements = 0;
   };
+  struct Interface {
+    std::string name;   ///< interface name
+    std::string group;  ///< HDF5 group name under /interfaces (sanitized, unique)
+    std::vector<int> nodes;
+    long long n_points = 0;
+  };
 
   std::filesystem::path directory;
   std::string h5_path;
@@ -313,14 +329,19 @@ struct FieldWriter::Impl {
   long long n_nodes = 0;
   std::vector<Block> blocks;
   std::map<std::string, int> block_index;  ///< mesh name -> index in blocks
+  std::vector<Interface> interfaces;
+  std::map<std::string, int> interface_index;  ///< interface name -> index in interfaces
   std::vector<FrameRecord> frames;
   int next_frame = 0;  ///< a frame that failed half-way leaves its index unused
 
   void write_mesh(const Mesh& mesh);
+  void write_interfaces(const Mesh& mesh);
   void write_xdmf() const;
 };
 
-FieldWriter::FieldWriter(const std::string& directory, const Mesh& mesh) : impl_(std::make_unique<Impl>()) {
+FieldWriter::FieldWriter(const std::string& directory, const Mesh& mesh,
+                         const std::vector<InterfacePoints>& interfaces)
+    : impl_(std::make_unique<Impl>()) {
   Impl& m = *impl_;
   m.directory = directory;
   m.h5_path = (m.directory / kH5FileName).string();
@@ -328,7 +349,7 @@ FieldWriter::FieldWriter(const std::string& directory, const Mesh& mesh) : impl_
 
   // Validate the mesh before touching the disk.
   m.n_nodes = static_cast<long long>(mesh.nodes.size());
-  std::set<std::string> used_groups = {"coordinates", "nodal"};  // reserved link names
+  std::set<std::string> used_groups = {"coordinates", "nodal", "interfaces"};  // reserved link names
   for (const ElementBlock& b : mesh.blocks) {
     Impl::Block blk;
     blk.name = b.name;
@@ -362,6 +383,29 @@ FieldWriter::FieldWriter(const std::string& directory, const Mesh& mesh) : impl_
     m.block_index[b.name] = static_cast<int>(m.blocks.size());
     m.blocks.push_back(std::move(blk));
   }
+  std::set<std::string> used_interface_groups;
+  for (const InterfacePoints& ip : interfaces) {
+    if (m.interface_index.count(ip.name)) {
+      throw std::invalid_argument("FieldWriter: two contact interfaces are named '" + ip.name + "'");
+    }
+    for (std::size_t i = 0; i < ip.nodes.size(); ++i) {
+      if (ip.nodes[i] < 0 || ip.nodes[i] >= m.n_nodes) {
+        throw std::invalid_argument("FieldWriter: interface '" + ip.name + "' point " + std::to_string(i) +
+                                    " is node " + std::to_string(ip.nodes[i]) + ", outside [0, " +
+                                    std::to_string(m.n_nodes) + ")");
+      }
+    }
+    Impl::Interface ifc;
+    ifc.name = ip.name;
+    ifc.nodes = ip.nodes;
+    ifc.n_points = static_cast<long long>(ip.nodes.size());
+    std::string group = sanitize(ip.name);
+    for (int k = 2; used_interface_groups.count(group); ++k) group = sanitize(ip.name) + "_" + std::to_string(k);
+    used_interface_groups.insert(group);
+    ifc.group = group;
+    m.interface_index[ip.name] = static_cast<int>(m.interfaces.size());
+    m.interfaces.push_back(std::move(ifc));
+  }
 
   std::error_code ec;
   std::filesystem::create_directories(m.directory, ec);
@@ -376,6 +420,7 @@ FieldWriter::FieldWriter(const std::string& directory, const Mesh& mesh) : impl_
   if (m.file < 0) hdf5_failure(m.h5_path, "create the file (is the directory writable?)");
   try {
     m.write_mesh(mesh);
+    m.write_interfaces(mesh);
     Handle frames(create_group(m.file, "frames", m.h5_path, "/frames"), H5Gclose);
     if (H5Fflush(m.file, H5F_SCOPE_GLOBAL) < 0) hdf5_failure(m.h5_path, "flush");
     m.write_xdmf();
@@ -419,6 +464,31 @@ void FieldWriter::Impl::write_mesh(const Mesh& mesh) {
   }
 }
 
+void FieldWriter::Impl::write_interfaces(const Mesh& mesh) {
+  if (interfaces.empty()) return;
+  Handle g(create_group(file, "interfaces", h5_path, "/interfaces"), H5Gclose);
+  for (const Interface& ifc : interfaces) {
+    const std::string where = "/interfaces/" + ifc.group;
+    Handle ig(create_group(g.get(), ifc.group, h5_path, where), H5Gclose);
+    write_attribute(ig.get(), "name", ifc.name, h5_path, where);
+    std::vector<double> xyz;
+    xyz.reserve(3 * ifc.nodes.size());
+    for (int n : ifc.nodes) {
+      const Vec3& x = mesh.nodes[static_cast<std::size_t>(n)];
+      xyz.insert(xyz.end(), {x[0], x[1], x[2]});
+    }
+    const auto n = static_cast<hsize_t>(ifc.n_points);
+    write_dataset(ig.get(), "coordinates", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, xyz.data(), n, 3, h5_path,
+                  where + "/coordinates");
+    write_dataset(ig.get(), "slave_nodes", H5T_STD_I32LE, H5T_NATIVE_INT, ifc.nodes.data(), n, 1, h5_path,
+                  where + "/slave_nodes");
+    std::vector<int> vertices(ifc.nodes.size());
+    for (std::size_t i = 0; i < vertices.size(); ++i) vertices[i] = static_cast<int>(i);
+    write_dataset(ig.get(), "vertices", H5T_STD_I32LE, H5T_NATIVE_INT, vertices.data(), n, 1, h5_path,
+                  where + "/vertices");
+  }
+}
+
 void FieldWriter::write(const FieldFrame& frame) {
   Impl& m = *impl_;
   if (m.file < 0) throw std::logic_error("FieldWriter::write after a failed construction");
@@ -439,9 +509,30 @@ void FieldWriter::write(const FieldFrame& frame) {
       throw std::invalid_argument("FieldWriter: cell fields for block '" + bf.block + "' given twice");
     }
     const Impl::Block& blk = m.blocks[it->second];
+    const std::size_t first = planned.size();
     for (const FieldArray& f : bf.cell) {
       plan_field(f, blk.n_elements, blk.group, "block '" + blk.name + "' cell", planned);
     }
+    for (std::size_t i = first; i < planned.size(); ++i) planned[i].block = it->second;
+  }
+  std::set<std::string> interfaces_seen;
+  for (const InterfaceFields& inf : frame.interfaces) {
+    const auto it = m.interface_index.find(inf.interface);
+    if (it == m.interface_index.end()) {
+      std::string known;
+      for (const auto& i : m.interfaces) known += (known.empty() ? "'" : ", '") + i.name + "'";
+      throw std::invalid_argument("FieldWriter: point fields for unknown interface '" + inf.interface +
+                                  "' (the writer has " + (known.empty() ? "no interfaces" : known) + ")");
+    }
+    if (!interfaces_seen.insert(inf.interface).second) {
+      throw std::invalid_argument("FieldWriter: point fields for interface '" + inf.interface + "' given twice");
+    }
+    const Impl::Interface& ifc = m.interfaces[it->second];
+    const std::size_t first = planned.size();
+    for (const FieldArray& f : inf.point) {
+      plan_field(f, ifc.n_points, "interfaces/" + ifc.group, "interface '" + ifc.name + "' point", planned);
+    }
+    for (std::size_t i = first; i < planned.size(); ++i) planned[i].interface = it->second;
   }
   std::set<std::pair<std::string, std::string>> links;
   for (const PlannedDataset& d : planned) {
@@ -458,20 +549,22 @@ void FieldWriter::write(const FieldFrame& frame) {
   rec.step = frame.step;
   rec.index = m.next_frame++;
   rec.cell.resize(m.blocks.size());
+  rec.point.resize(m.interfaces.size());
   const std::string frame_path = "/frames/" + std::to_string(rec.index);
   Handle fg(create_group(m.file, frame_path.substr(1), m.h5_path, frame_path), H5Gclose);
   write_attribute(fg.get(), "time", frame.time, m.h5_path, frame_path);
   write_attribute(fg.get(), "step", frame.step, m.h5_path, frame_path);
 
-  std::map<std::string, std::string> group_to_block;
-  for (const auto& blk : m.blocks) group_to_block[blk.group] = blk.name;
+  if (!frame.interfaces.empty()) {
+    Handle ig(create_group(fg.get(), "interfaces", m.h5_path, frame_path + "/interfaces"), H5Gclose);
+  }
   std::string open_group;
   Handle group(-1, H5Gclose);
   for (PlannedDataset& d : planned) {
     const std::string group_path = frame_path + "/" + d.group;
     if (d.group != open_group) {
-      // Groups come in order (nodal first, then each block once), so each is
-      // created once.
+      // Groups come in order (nodal first, then each block once, then each
+      // interface once), so each is created once.
       group.reset(create_group(fg.get(), d.group, m.h5_path, group_path));
       open_group = d.group;
     }
@@ -485,10 +578,12 @@ void FieldWriter::write(const FieldFrame& frame) {
     if (d.tensor6) {
       write_attribute(dset.get(), "components", std::string(kTensor6Components), m.h5_path, d.record.h5_path);
     }
-    if (d.group == "nodal") {
-      rec.nodal.push_back(d.record);
+    if (d.block >= 0) {
+      rec.cell[static_cast<std::size_t>(d.block)].push_back(d.record);
+    } else if (d.interface >= 0) {
+      rec.point[static_cast<std::size_t>(d.interface)].push_back(d.record);
     } else {
-      rec.cell[m.block_index.at(group_to_block.at(d.group))].push_back(d.record);
+      rec.nodal.push_back(d.record);
     }
   }
   group.close();
@@ -526,6 +621,22 @@ void FieldWriter::Impl::write_xdmf() const {
       x << "          </Geometry>\n";
       for (const AttributeRecord& a : f.nodal) write_xdmf_attribute(x, a, "Node");
       for (const AttributeRecord& a : f.cell[b]) write_xdmf_attribute(x, a, "Cell");
+      x << "        </Grid>\n";
+    }
+    for (std::size_t i = 0; i < interfaces.size(); ++i) {
+      const Interface& ifc = interfaces[i];
+      if (ifc.n_points == 0) continue;
+      const std::string h5 = "/interfaces/" + ifc.group;
+      x << "        <Grid Name=\"interface_" << xml_escape(ifc.name) << "\" GridType=\"Uniform\">\n"
+        << "          <Time Value=\"" << time << "\"/>\n"
+        << "          <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" << ifc.n_points
+        << "\" NodesPerElement=\"1\">\n";
+      write_data_item(x, "            ", ifc.n_points, 1, true, h5 + "/vertices");
+      x << "          </Topology>\n"
+        << "          <Geometry GeometryType=\"XYZ\">\n";
+      write_data_item(x, "            ", ifc.n_points, 3, false, h5 + "/coordinates");
+      x << "          </Geometry>\n";
+      for (const AttributeRecord& a : f.point[i]) write_xdmf_attribute(x, a, "Node");
       x << "        </Grid>\n";
     }
     x << "      </Grid>\n";

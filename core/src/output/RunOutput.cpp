@@ -21,6 +21,13 @@ void push_sym(std::vector<double>& v, const Mat3& s) {
                      0.5 * (s(0, 2) + s(2, 0))});
 }
 
+/// The points of every contact interface, for the writer's interface grids.
+std::vector<InterfacePoints> interface_points(const Problem& problem) {
+  std::vector<InterfacePoints> out;
+  for (const ContactInterface& ci : problem.interfaces()) out.push_back({ci.spec().name, ci.slave_nodes()});
+  return out;
+}
+
 }  // namespace
 
 RunOutput::RunOutput(const Problem& problem, const Communicator& comm, const std::string& directory)
@@ -28,7 +35,7 @@ RunOutput::RunOutput(const Problem& problem, const Communicator& comm, const std
   if (comm_.is_root()) {
     std::filesystem::create_directories(directory_);
     history_ = std::make_unique<History>(directory_ + "/history.csv", history_names(problem_.model()));
-    fields_ = std::make_unique<FieldWriter>(directory_, problem_.model().mesh);
+    fields_ = std::make_unique<FieldWriter>(directory_, problem_.model().mesh, interface_points(problem_));
   }
 }
 
@@ -124,6 +131,34 @@ FieldFrame RunOutput::field_frame(int step, double time) const {
       bf.cell.push_back(std::move(a));
     }
     frame.blocks.push_back(std::move(bf));
+  }
+
+  // Point data of each contact interface at the trial state of its last
+  // evaluation (the converged state here; zeros before the first one).
+  // Problem::interface_field gathers on every rank. Tangential traction:
+  // components on the local tangent basis tau_1 (, tau_2), padded with zeros
+  // to a 3-vector in 3-D (XDMF has no 2-vector).
+  for (int i = 0; i < static_cast<int>(problem_.interfaces().size()); ++i) {
+    const ContactInterface& ci = problem_.interfaces()[static_cast<std::size_t>(i)];
+    const std::vector<int>& nodes = ci.slave_nodes();
+    InterfaceFields inf;
+    inf.interface = ci.spec().name;
+    FieldArray u{"displacement", 3, std::vector<double>(nodes.size() * 3, 0.0)};
+    for (std::size_t p = 0; p < nodes.size(); ++p)
+      for (int c = 0; c < d; ++c) u.values[p * 3 + c] = problem_.displacement()[static_cast<std::size_t>(nodes[p]) * d + c];
+    inf.point.push_back(std::move(u));
+    inf.point.push_back({"gap", 1, problem_.interface_field(i, "gap")});
+    inf.point.push_back({"normal_traction", 1, problem_.interface_field(i, "pressure")});
+    const int nt = d - 1;
+    const std::vector<double> t = problem_.interface_field(i, "traction");
+    FieldArray tt{"tangential_traction", nt == 1 ? 1 : 3, {}};
+    tt.values.assign(nodes.size() * static_cast<std::size_t>(tt.n_components), 0.0);
+    for (std::size_t p = 0; p < nodes.size(); ++p)
+      for (int a = 0; a < nt; ++a) tt.values[p * tt.n_components + a] = t[p * nt + a];
+    inf.point.push_back(std::move(tt));
+    inf.point.push_back({"slip", 1, problem_.interface_field(i, "slip")});
+    inf.point.push_back({"status", 1, problem_.interface_field(i, "status")});
+    frame.interfaces.push_back(std::move(inf));
   }
   return frame;
 }

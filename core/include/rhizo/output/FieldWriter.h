@@ -8,6 +8,12 @@
 //   /frames/<k>/nodal/<name>   n_nodes x n_comp
 //   /frames/<k>/<block>/<name> n_elem x n_comp   (cell data, averaged over
 //                                                 integration points)
+//   /interfaces/<i>/coordinates     n_points x 3 (reference positions of the
+//                                   slave nodes of contact interface i)
+//   /interfaces/<i>/slave_nodes     n_points x 1 (mesh node ids, 0-based)
+//   /interfaces/<i>/vertices        n_points x 1 (0 .. n_points-1, the
+//                                   Polyvertex topology)
+//   /frames/<k>/interfaces/<i>/<name>  n_points x n_comp (point data)
 // The XDMF file is rewritten after every frame, so a run stopped at any point
 // leaves a readable pair. Only rank 0 writes (the caller gathers).
 //
@@ -19,11 +25,15 @@
 //               (ParaView reads no other shape reliably)
 // Connectivity is 32-bit int, everything else 64-bit float. A block's group
 // name is its mesh name with characters outside [A-Za-z0-9_.-] replaced by
-// '_' (made unique, and never "coordinates" or "nodal"); the group's "name"
-// attribute and the XDMF grid name keep the mesh name. Blocks without elements
-// are stored but left out of the XDMF.
+// '_' (made unique, and never "coordinates", "nodal" or "interfaces"); the
+// group's "name" attribute and the XDMF grid name keep the mesh name. Blocks
+// without elements are stored but left out of the XDMF. Interface groups are
+// named the same way (unique among interfaces); the XDMF grid of interface
+// <name> is "interface_<name>", a Polyvertex grid over its points, left out
+// when the interface has no points.
 //
-// Errors (a field of the wrong size, an unknown block, a duplicate name, an
+// Errors (a field of the wrong size, an unknown block or interface, a
+// duplicate name, a slave node outside the mesh, an
 // HDF5 or file-system failure) throw std::invalid_argument or
 // std::runtime_error naming the field and the file; a frame that fails
 // validation writes nothing.
@@ -49,17 +59,32 @@ struct BlockFields {
   std::vector<FieldArray> cell;
 };
 
+/// The points of one contact interface, one per slave node, in the order of
+/// the interface's points (ContactInterface::slave_nodes()).
+struct InterfacePoints {
+  std::string name;        ///< interface name (Model::interfaces)
+  std::vector<int> nodes;  ///< mesh node id of each point
+};
+
+struct InterfaceFields {
+  std::string interface;
+  std::vector<FieldArray> point;  ///< n_points x n_components each
+};
+
 struct FieldFrame {
   double time = 0.0;
   int step = 0;
   std::vector<FieldArray> nodal;
   std::vector<BlockFields> blocks;
+  std::vector<InterfaceFields> interfaces;
 };
 
 class FieldWriter {
 public:
-  /// Creates (truncates) directory/fields.h5 and writes the mesh.
-  FieldWriter(const std::string& directory, const Mesh& mesh);
+  /// Creates (truncates) directory/fields.h5 and writes the mesh and the
+  /// points of every contact interface.
+  FieldWriter(const std::string& directory, const Mesh& mesh,
+              const std::vector<InterfacePoints>& interfaces = {});
   ~FieldWriter();
   FieldWriter(const FieldWriter&) = delete;
   FieldWriter& operator=(const FieldWriter&) = delete;
