@@ -53,9 +53,10 @@ public:
 class FixtureScheme final : public rhizo::ContactScheme {
 public:
   bool supports(rhizo::Geometry) const override { return true; }
-  void evaluate(const rhizo::ContactSurfaces&, std::span<const rhizo::ContactPointKinematics>,
-                std::vector<rhizo::ContactPointKinematics>& points) const override {
-    points.clear();
+  void pair(const rhizo::ContactSurfaces&, int, rhizo::ContactPairing& pairing) const override { pairing.facet = -1; }
+  bool kinematics(const rhizo::ContactSurfaces&, int, const rhizo::ContactPairing&,
+                  rhizo::ContactKinematics&) const override {
+    return false;
   }
 };
 
