@@ -302,12 +302,21 @@ TEST_F(InterfaceLaws, ReversalOfSlidingDirection) {
 TEST_F(InterfaceLaws, CohesionOnlyInContact) {
   {
     Point point(mohr_coulomb(), 2);
-    for (double gap : {1.0e-9, 0.0}) {
-      const InterfaceResponse r = point.step(gap, Vec2(1.0e-3, -2.0e-3));
-      EXPECT_EQ(r.status, ContactStatus::open);
-      EXPECT_EQ(r.normal_pressure, 0.0);
-      EXPECT_EQ(r.tangential_traction.norm(), 0.0);
-    }
+    const InterfaceResponse r = point.step(1.0e-9, Vec2(1.0e-3, -2.0e-3));
+    EXPECT_EQ(r.status, ContactStatus::open);
+    EXPECT_EQ(r.normal_pressure, 0.0);
+    EXPECT_EQ(r.tangential_traction.norm(), 0.0);
+  }
+  {
+    // Touching (g_N = 0) is contact (issue 4: bodies resting on each other are
+    // solvable from the first iteration): no pressure, but the normal
+    // stiffness and the cohesion.
+    Point point(mohr_coulomb(), 2);
+    const InterfaceResponse r = point.step(0.0, Vec2(1.0e-3, -2.0e-3));
+    EXPECT_EQ(r.status, ContactStatus::slip);
+    EXPECT_EQ(r.normal_pressure, 0.0);
+    EXPECT_EQ(r.dpN_dgN, -kEpsN);
+    EXPECT_REL(r.tangential_traction.norm(), kC, kTight);
   }
   {
     Point point(mohr_coulomb(), 1);
