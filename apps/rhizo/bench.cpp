@@ -37,8 +37,11 @@
 #include <array>
 #include <chrono>
 #include <cstdio>
+#include <cmath>
 #include <ctime>
 #include <fstream>
+#include <limits>
+#include <random>
 #include <sstream>
 
 #include "Commands.h"
@@ -47,13 +50,15 @@
 #include "rhizo/fem/SolidElement.h"
 #include "rhizo/mesh/Generators.h"
 #include "rhizo/plugin/PluginManager.h"
+#include "rhizo/sdk/ContactScheme.h"
 #include "rhizo/solver/Problem.h"
 
 namespace rhizo::app {
 
 namespace {
 
-const char* kBenchUsage = R"(usage: rhizo bench [--dim 2|3] [--sizes N1,N2,...] [--repeat R] [--newton K]
+const char* kBenchUsage = R"(usage: rhizo bench contact-search [--dim 2|3] [--counts n1,n2,...] [--repeat R]
+       rhizo bench [--dim 2|3] [--sizes N1,N2,...] [--repeat R] [--newton K]
                    [--solver auto|direct|gmres|cg]
                    [--preconditioner ilut|riluk|schwarz|relaxation|none]
 
@@ -66,6 +71,12 @@ plane strain) or N x N x N hexahedra (3-D):
   - peak and current memory.
 Defaults: --dim 3 --sizes 10,20,40 (2-D: 50,100,200) --repeat 3 --newton 2
 --solver auto --preconditioner ilut. --newton 0 skips the solves.
+
+contact-search times ContactSearch (bins over the master facets' boxes) on a
+synthetic wavy master surface of about n facets (2-D segments, 3-D quads)
+queried by n slave points near it: facets_near and nearest_node for each
+point. Defaults: --dim 3 --counts 1000,10000,100000,1000000 --repeat 3
+--amplitude 0.05 (of the waves; 0 gives a flat surface).
 )";
 
 /// Wall and main-thread CPU clocks read together.
@@ -205,9 +216,143 @@ Model make_model(const Options& o, int n, const std::shared_ptr<const Constituti
   return model;
 }
 
+// --- rhizo bench contact-search ---------------------------------------------
+//
+// The master surface is a wavy curve y = a sin(2 pi x) over x in [0, 1] (2-D,
+// m segments) or a wavy sheet z = a sin(2 pi x) sin(2 pi y) over [0, 1]^2 (3-D,
+// m x m quads), a = --amplitude, with about as many facets as slave points, as on a real
+// interface. The n slave points are uniform in x (and y) and lie within
+// +-h/2 of the surface (h the facet size), so each one is within the search
+// margin (h/2) of a facet. Printed per n: facets, build time, query time of
+// facets_near + nearest_node over all points, time per point, mean candidate
+// facets per point, and a check of nearest_node against a brute-force scan of
+// all master nodes for 200 sampled points (how many agree).
+int bench_contact_search(const Communicator& comm, const Args& args) {
+  int dim = 3, repeat = 3;
+  double amp = 0.05;
+  std::vector<long long> counts;
+  for (std::size_t i = 1; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    const bool has_value = i + 1 < args.size();
+    if (a == "--dim" && has_value) {
+      dim = std::stoi(args[++i]);
+    } else if (a == "--repeat" && has_value) {
+      repeat = std::stoi(args[++i]);
+    } else if (a == "--amplitude" && has_value) {
+      amp = std::stod(args[++i]);
+    } else if (a == "--counts" && has_value) {
+      std::stringstream ss(args[++i]);
+      for (std::string c; std::getline(ss, c, ',');) counts.push_back(std::stoll(c));
+    } else {
+      if (comm.is_root()) std::fprintf(stderr, "rhizo bench contact-search: unexpected argument '%s'\n%s", a.c_str(), kBenchUsage);
+      return 2;
+    }
+  }
+  if ((dim != 2 && dim != 3) || repeat < 1) {
+    if (comm.is_root()) std::fprintf(stderr, "rhizo bench contact-search: --dim must be 2 or 3, --repeat >= 1\n");
+    return 2;
+  }
+  if (counts.empty()) counts = {1000, 10000, 100000, 1000000};
+  if (!comm.is_root()) return 0;  // serial: the search is per rank
+  std::printf("# rhizo bench contact-search: %d-D, %s master facets, amplitude %g, repeat %d (best of), times wall\n",
+              dim, dim == 2 ? "2-node segment" : "4-node quad", amp, repeat);
+  std::printf("%-7s %9s %9s %9s %10s %10s %11s %9s %8s %9s\n", "search", "n_slave", "facets", "nodes", "build_s",
+              "query_s", "us_per_pt", "cand/pt", "check", "peak_MB");
+  std::fflush(stdout);
+  for (const long long n : counts) {
+    // 1. The master surface.
+    std::vector<Vec3> x;
+    std::vector<int> facets;
+    int npf = 0;
+    double h = 0.0;
+    if (dim == 2) {
+      const int m = static_cast<int>(std::max(1LL, n));
+      h = 1.0 / m;
+      for (int i = 0; i <= m; ++i) x.emplace_back(i * h, amp * std::sin(2 * M_PI * i * h), 0.0);
+      // The master body lies to the left of each segment: below the curve, so run right to left.
+      for (int i = 0; i < m; ++i) {
+        facets.push_back(i + 1);
+        facets.push_back(i);
+      }
+      npf = 2;
+    } else {
+      const int m = std::max(1, static_cast<int>(std::lround(std::sqrt(static_cast<double>(n)))));
+      h = 1.0 / m;
+      for (int j = 0; j <= m; ++j)
+        for (int i = 0; i <= m; ++i)
+          x.emplace_back(i * h, j * h, amp * std::sin(2 * M_PI * i * h) * std::sin(2 * M_PI * j * h));
+      for (int j = 0; j < m; ++j)
+        for (int i = 0; i < m; ++i) {
+          const int a = j * (m + 1) + i;
+          for (int v : {a, a + 1, a + m + 2, a + m + 1}) facets.push_back(v);  // counter-clockwise seen from +z
+        }
+      npf = 4;
+    }
+    ContactSurfaces s;
+    s.geometry = dim == 2 ? Geometry::plane_strain : Geometry::solid;
+    s.dim = dim;
+    s.master_x = x;
+    s.master_X = x;
+    s.master_x_old = x;
+    s.master_facets = facets;
+    s.nodes_per_facet = npf;
+    // 2. The slave points, within h/2 of the surface.
+    std::mt19937_64 rng(12345);
+    std::uniform_real_distribution<double> u01(0.0, 1.0), off(-0.5, 0.5);
+    std::vector<Vec3> pts(static_cast<std::size_t>(n));
+    for (auto& p : pts) {
+      const double px = u01(rng), py = dim == 3 ? u01(rng) : 0.0;
+      if (dim == 2) p = Vec3(px, amp * std::sin(2 * M_PI * px) + off(rng) * h, 0.0);
+      else p = Vec3(px, py, amp * std::sin(2 * M_PI * px) * std::sin(2 * M_PI * py) + off(rng) * h);
+    }
+    const double margin = 0.5 * h;
+    // 3. Build and query, best of `repeat`.
+    ContactSearch search;
+    double build_s = std::numeric_limits<double>::max(), query_s = build_s;
+    long long candidates = 0;
+    std::vector<int> near;
+    volatile long long sink = 0;
+    for (int r = 0; r < repeat; ++r) {
+      auto t0 = std::chrono::steady_clock::now();
+      search.build(s, margin);
+      auto t1 = std::chrono::steady_clock::now();
+      candidates = 0;
+      long long node_sum = 0;
+      for (const Vec3& p : pts) {
+        search.facets_near(p, near);
+        candidates += static_cast<long long>(near.size());
+        node_sum += search.nearest_node(s, p);
+      }
+      auto t2 = std::chrono::steady_clock::now();
+      sink = sink + node_sum;
+      build_s = std::min(build_s, std::chrono::duration<double>(t1 - t0).count());
+      query_s = std::min(query_s, std::chrono::duration<double>(t2 - t1).count());
+    }
+    // 4. nearest_node against a brute-force scan, on 200 sampled points.
+    int agree = 0, checked = 0;
+    for (long long k = 0; k < n && checked < 200; k += std::max(1LL, n / 200), ++checked) {
+      const Vec3& p = pts[static_cast<std::size_t>(k)];
+      int best = -1;
+      double best_d = std::numeric_limits<double>::max();
+      for (int v = 0; v < static_cast<int>(x.size()); ++v) {
+        const double d = (x[static_cast<std::size_t>(v)] - p).squaredNorm();
+        if (d < best_d) best_d = d, best = v;
+      }
+      const int found = search.nearest_node(s, p);
+      if (found == best || (found >= 0 && (x[static_cast<std::size_t>(found)] - p).squaredNorm() == best_d)) ++agree;
+    }
+    std::printf("%-7s %9lld %9d %9zu %10.4f %10.4f %11.3f %9.2f %4d/%-3d %9.0f\n", "search", n, s.n_facets(),
+                x.size(), build_s, query_s, query_s * 1e6 / static_cast<double>(n),
+                static_cast<double>(candidates) / static_cast<double>(n), agree, checked, peak_rss_mb());
+    std::fflush(stdout);
+  }
+  return 0;
+}
+
 }  // namespace
 
 int cmd_bench(const Communicator& comm, const Args& args) {
+  if (!args.empty() && args[0] == "contact-search") return bench_contact_search(comm, args);
   Options o;
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
