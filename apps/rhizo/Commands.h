@@ -21,5 +21,6 @@ int cmd_plugins(const Communicator& comm, const Args& args);
 int cmd_describe(const Communicator& comm, const Args& args);
 int cmd_bench(const Communicator& comm, const Args& args);
 int cmd_point(const Communicator& comm, const Args& args);
+int cmd_study(const Communicator& comm, const Args& args);
 
 }  // namespace rhizo::app

@@ -20,6 +20,8 @@ Finite-element mechanics of roots in soil.
 commands:
   run CASE.yaml [--out DIR] [--set key.path=value ...] [--verbose]
                      solve a case; writes history.csv, fields.h5/.xdmf, summary.json
+  study STUDY.yaml [--out DIR]
+                     run variants of a case in one process; writes study.csv and charts
   check CASE.yaml [--set key.path=value ...]
                      validate the input and the mesh without solving
   plugins            list every registered plugin (kind, name, library, description)
@@ -57,6 +59,7 @@ int main(int argc, char** argv) {
   rhizo::app::Args args(argv + 2, argv + argc);
   try {
     if (command == "run") return rhizo::app::cmd_run(comm, args);
+    if (command == "study") return rhizo::app::cmd_study(comm, args);
     if (command == "check") return rhizo::app::cmd_check(comm, args);
     if (command == "plugins") return rhizo::app::cmd_plugins(comm, args);
     if (command == "describe") return rhizo::app::cmd_describe(comm, args);
@@ -74,6 +77,6 @@ int main(int argc, char** argv) {
   }
   if (comm.is_root())
     std::fprintf(stderr, "rhizo: unknown command '%s'%s\n%s", command.c_str(),
-                 rhizo::did_you_mean(command, {"run", "check", "plugins", "describe", "bench", "point"}).c_str(), kUsage);
+                 rhizo::did_you_mean(command, {"run", "study", "check", "plugins", "describe", "bench", "point"}).c_str(), kUsage);
   return 2;
 }
