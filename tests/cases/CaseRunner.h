@@ -22,10 +22,12 @@ struct CaseResult {
   long long dofs = 0;
 };
 
-/// `mutate` may change the model before the problem is built (e.g. perturb nodes).
-template <class Mutate>
+/// `mutate` may change the model before the problem is built (e.g. perturb nodes);
+/// `inspect` sees the Problem at the end of the run (e.g. per-point contact
+/// results, Problem::interfaces()).
+template <class Mutate, class Inspect>
 CaseResult run_case(const std::string& file, const std::vector<std::string>& overrides, const std::string& out_dir,
-                    Mutate mutate) {
+                    Mutate mutate, Inspect inspect) {
   static Communicator comm;
   CaseOptions options;
   options.overrides = overrides;
@@ -48,7 +50,14 @@ CaseResult run_case(const std::string& file, const std::vector<std::string>& ove
   result.displacement = problem.displacement();
   result.stores = problem.stores();
   result.dofs = problem.n_dofs();
+  inspect(static_cast<const Problem&>(problem));
   return result;
+}
+
+template <class Mutate>
+CaseResult run_case(const std::string& file, const std::vector<std::string>& overrides, const std::string& out_dir,
+                    Mutate mutate) {
+  return run_case(file, overrides, out_dir, mutate, [](const Problem&) {});
 }
 
 inline CaseResult run_case(const std::string& file, const std::vector<std::string>& overrides = {},
