@@ -57,8 +57,18 @@ std::pair<double, double> initial_moduli(const Body& body, const Vec3& X, int di
 
 }  // namespace
 
-ContactInterface::ContactInterface(const Model& model, int index, std::span<const int> node_owner, int rank)
+ContactInterface::ContactInterface(const Model& model, int index, TopologyOnly)
     : model_(model), index_(index), dim_(model.dim()) {
+  build_topology();
+}
+
+std::string ContactInterface::check_scheme(const Model& model, int index) {
+  const ContactInterface ci(model, index, TopologyOnly{});
+  return ci.spec().scheme->check(ci.surfaces());
+}
+
+void ContactInterface::build_topology() {
+  const Model& model = model_;
   const InterfaceSpec& in = spec();
   const Mesh& mesh = model.mesh;
   const SideSet& slave = mesh.side_sets.at(in.slave);
@@ -135,6 +145,16 @@ ContactInterface::ContactInterface(const Model& model, int index, std::span<cons
   for (int m = 0; m < nm; ++m) master_X_[static_cast<std::size_t>(m)] = mesh.nodes[master_nodes_[static_cast<std::size_t>(m)]];
   slave_x_ = slave_x_old_ = slave_X_;
   master_x_ = master_x_old_ = master_X_;
+}
+
+ContactInterface::ContactInterface(const Model& model, int index, std::span<const int> node_owner, int rank)
+    : model_(model), index_(index), dim_(model.dim()) {
+  build_topology();
+  const InterfaceSpec& in = spec();
+  const Mesh& mesh = model.mesh;
+  const SideSet& slave = mesh.side_sets.at(in.slave);
+  const SideSet& master = mesh.side_sets.at(in.master);
+  const int ns = static_cast<int>(slave_nodes_.size());
 
   owned_.assign(static_cast<std::size_t>(ns), 0);
   for (int p = 0; p < ns; ++p)
@@ -190,6 +210,8 @@ ContactInterface::ContactInterface(const Model& model, int index, std::span<cons
   tangent_.assign(static_cast<std::size_t>(ns), Vec3::Zero());
   pattern_.assign(static_cast<std::size_t>(ns), {});
   current_nodes_.assign(static_cast<std::size_t>(ns), {});
+  external_fields_ = model.resolve_fields(in.law->external_variables());
+  external_.assign(external_fields_.size(), 0.0);
 }
 
 ContactSurfaces ContactInterface::surfaces() const {
@@ -243,6 +265,9 @@ Status ContactInterface::evaluate(std::span<const double> u, std::span<const dou
       if (pairing_[static_cast<std::size_t>(p)].facet != before && paired_once_) ++pairing_changes;
     }
     paired_once_ = true;
+    // A pairing made once belongs to the converged state too, so that a
+    // cut-back of the first increment does not lose it.
+    if (!in.scheme->repairs()) pairing_old_ = pairing_;
   }
 
   blocks_.clear();
@@ -251,9 +276,11 @@ Status ContactInterface::evaluate(std::span<const double> u, std::span<const dou
   block_r_.clear();
   needs_pattern_ = false;
   int worst = 0;
-  const std::vector<double> no_external(in.law->external_variables().size(), 0.0);
   for (int p : owned_points_) {
     const std::size_t pp = static_cast<std::size_t>(p);
+    // External variables at the slave node: reference position, end-of-step time.
+    for (std::size_t k = 0; k < external_fields_.size(); ++k)
+      external_[k] = external_fields_[k]->at_node(slave_nodes_[pp], slave_X_[pp], time);
     ContactPointResult& res = results_[pp];
     res = ContactPointResult{};
     res.area = slave_area_[pp];
@@ -272,7 +299,7 @@ Status ContactInterface::evaluate(std::span<const double> u, std::span<const dou
       pin.area = slave_area_[pp];
       pin.time = time;
       pin.dt = dt;
-      pin.external = no_external;
+      pin.external = external_;
       InterfaceResponse r;
       worst = std::max(worst, static_cast<int>(in.law->update(pin, ConstStateView(st_old, law_state_size_),
                                                                 StateView(st_new, law_state_size_), r)));
@@ -289,7 +316,7 @@ Status ContactInterface::evaluate(std::span<const double> u, std::span<const dou
     pin.force_stick = force_stick;
     pin.time = time;
     pin.dt = dt;
-    pin.external = no_external;
+    pin.external = external_;
     InterfaceResponse r;
     const Status st = in.law->update(pin, ConstStateView(st_old, law_state_size_), StateView(st_new, law_state_size_), r);
     worst = std::max(worst, static_cast<int>(st));

@@ -133,6 +133,9 @@ Status compute(const ElementInput& in, const ElementOutput& out) {
     mi.F = Fbar;
     mi.time = in.time;
     mi.dt = in.dt;
+    if (in.external)
+      mi.external = std::span<const double>(in.external + static_cast<std::ptrdiff_t>(q) * in.n_external,
+                                            static_cast<std::size_t>(in.n_external));
     MaterialOutput mo;
     const ConstStateView old_state(in.state_old ? in.state_old + q * in.state_size : nullptr,
                                    static_cast<std::size_t>(in.state_size));

@@ -11,6 +11,7 @@
 #include <set>
 #include <sstream>
 
+#include "rhizo/contact/ContactInterface.h"
 #include "rhizo/input/MapReader.h"
 #include "rhizo/input/ParameterInput.h"
 #include "rhizo/mesh/Generators.h"
@@ -350,6 +351,80 @@ bool read_mesh(const std::string& file, const YAML::Node& node, Geometry geometr
   return true;
 }
 
+/// One entry of `fields:` (design §3): a number (a constant), or
+///   {type: constant, value}, {type: table, time: [...], value: [...]},
+///   {type: expression, value: "... x, y, z, t"}, {type: hdf5, file, dataset}.
+/// Returns null (with diagnostics) when the entry is bad.
+std::shared_ptr<const ScalarField> read_field(const std::string& file, const std::string& name, const YAML::Node& node,
+                                              const Mesh& mesh, bool mesh_ok, Diagnostics& diag) {
+  const std::string object = "fields." + name;
+  double constant = 0.0;
+  if (MapReader::to_double(node, constant)) return make_constant_field(constant);
+  MapReader r(file, node, object, diag);
+  if (!r.valid()) return nullptr;  // MapReader reported the shape
+  const auto type = r.text("type", std::nullopt, true, {"constant", "table", "expression", "hdf5"});
+  std::shared_ptr<const ScalarField> field;
+  if (!type) {
+    // Consume the keys of every type, so only the type is reported.
+    for (const char* k : {"value", "time", "file", "dataset"}) r.get(k);
+  } else if (*type == "constant") {
+    if (auto v = r.real("value", std::nullopt, Range::any(), true)) field = make_constant_field(*v);
+  } else if (*type == "table") {
+    const auto t = number_list(r, "time", 1, 100000, true);
+    const auto v = number_list(r, "value", 1, 100000, true);
+    bool ok = t && v;
+    if (ok && t->size() != v->size()) {
+      r.error(r.get("value"), "'value' has " + std::to_string(v->size()) + " entries but 'time' has " +
+                                  std::to_string(t->size()) + " (one value per time)");
+      ok = false;
+    }
+    for (std::size_t k = 1; ok && k < t->size(); ++k) {
+      if (!((*t)[k] > (*t)[k - 1])) {
+        std::ostringstream os;
+        os << "'time' must be increasing: " << (*t)[k] << " after " << (*t)[k - 1];
+        r.error(r.get("time")[k], os.str());
+        ok = false;
+      }
+    }
+    if (ok) field = make_table_field(*t, *v);
+  } else if (*type == "expression") {
+    if (YAML::Node v = r.get("value")) {
+      if (auto e = expression(r, v, "'value'")) field = make_expression_field(std::move(*e));
+    } else {
+      r.error_here("missing required key 'value' (an expression in x, y, z, t, e.g. \"2.0e4 * min(t, 1)\")");
+    }
+  } else {  // hdf5: one value per mesh node, read once
+    const auto f = r.text("file", std::nullopt, true);
+    const auto d = r.text("dataset", std::nullopt, true);
+    if (f && d && mesh_ok) {
+      fs::path p(*f);
+      if (p.is_relative()) p = fs::path(file).parent_path() / p;
+      try {
+        std::vector<double> values = read_hdf5_values(p.string(), *d);
+        if (static_cast<int>(values.size()) != mesh.n_nodes()) {
+          r.error(r.get("dataset"), "dataset '" + *d + "' of '" + *f + "' has " + std::to_string(values.size()) +
+                                        " values, but the mesh has " + std::to_string(mesh.n_nodes()) +
+                                        " nodes (one value per node, in the mesh's node order)");
+        } else {
+          for (std::size_t k = 0; k < values.size(); ++k)
+            if (!std::isfinite(values[k])) {
+              r.error(r.get("dataset"), "dataset '" + *d + "' of '" + *f + "': the value of node " +
+                                            std::to_string(k) + " is not a finite number");
+              values.clear();
+              break;
+            }
+          if (!values.empty())
+            field = make_nodal_field(std::move(values), mesh.nodes, "'" + *f + "' dataset '" + *d + "'");
+        }
+      } catch (const std::exception& e) {
+        r.error(r.get(fs::exists(p) ? "dataset" : "file"), e.what());
+      }
+    }
+  }
+  r.finish();
+  return field;
+}
+
 /// "x"/"y"/"z" -> 0/1/2 for a vector component.
 std::optional<int> component_index(const std::string& c) {
   if (c == "x") return 0;
@@ -467,6 +542,35 @@ static Model read_case_impl(const std::string& path, const CaseOptions& options,
   const std::vector<std::string> block_names = model.mesh.block_names();
   const std::vector<std::string> boundary_names = model.mesh.boundary_names();
 
+  // 5b. fields: external scalar fields by name (design §3), read before the
+  // bodies and interfaces whose plugins name them as external variables.
+  if (YAML::Node fs = top.get("fields")) {
+    if (!fs.IsMap()) {
+      top.error(fs, "'fields' must map field names to {type: constant | table | expression | hdf5, ...}");
+    } else {
+      for (auto it = fs.begin(); it != fs.end(); ++it) {
+        const std::string name = it->first.as<std::string>();
+        if (auto f = read_field(file, name, it->second, model.mesh, mesh_ok, diag)) model.fields[name] = f;
+      }
+    }
+  }
+  // A plugin's external variables must all be fields (reported at `at`, the
+  // plugin's name key).
+  std::set<std::string> used_fields;
+  const auto check_external = [&](const std::vector<std::string>& names, MapReader& r, const YAML::Node& at,
+                                  const std::string& what) {
+    std::vector<std::string> defined;
+    for (const auto& [n, f] : model.fields) defined.push_back(n);
+    for (const auto& n : names) {
+      used_fields.insert(n);
+      if (model.fields.count(n)) continue;
+      r.error(at, what + " needs the external field '" + n + "', which is not defined" + did_you_mean(n, defined) +
+                      "; define it in a top-level section, e.g.\n  fields:\n    " + n +
+                      ": {type: constant, value: 0}    # or {type: table, time: [...], value: [...]}, "
+                      "{type: expression, value: \"... x, y, z, t\"}, {type: hdf5, file: F, dataset: D}");
+    }
+  };
+
   // 6. bodies:
   std::vector<std::string> body_names;
   {
@@ -555,6 +659,7 @@ static Model read_case_impl(const std::string& path, const CaseOptions& options,
             body.material = build_plugin(file, mr, "model", *model_name, PluginKind::material, {"model"},
                                          "body '" + body.name + "'", *plugins, diag,
                                          [&](const Parameters& p) { return plugins->make_material(*model_name, p); });
+            if (body.material) check_external(body.material->external_variables(), mr, mr.get("model"), "material model '" + *model_name + "'");
           }
         }
         r.finish();
@@ -633,6 +738,7 @@ static Model read_case_impl(const std::string& path, const CaseOptions& options,
           in.law_name = *law;
           in.law = build_plugin(file, lr, "model", *law, PluginKind::interface_law, {"model"}, owner, *plugins, diag,
                                 [&](const Parameters& p) { return plugins->make_interface_law(*law, p); });
+          if (in.law) check_external(in.law->external_variables(), lr, lr.get("model"), "interface law '" + *law + "'");
         }
         // The two surfaces: side sets of the mesh, each on exactly one body.
         const auto surface_body = [&](const std::optional<std::string>& name, const char* key) -> int {
@@ -669,7 +775,18 @@ static Model read_case_impl(const std::string& path, const CaseOptions& options,
                                          model.bodies[in.slave_body].name +
                                          "': self-contact is not supported; the two surfaces must be on different bodies");
         // (No finish() on sr and lr: validate_parameters() reports their unknown keys.)
+        const bool checkable = in.scheme && in.slave_body >= 0 && in.master_body >= 0 && in.slave_body != in.master_body;
         model.interfaces.push_back(std::move(in));
+        // The scheme's own check of the topology (ntn: conforming nodes).
+        if (checkable) {
+          try {
+            const std::string problem = ContactInterface::check_scheme(model, static_cast<int>(model.interfaces.size()) - 1);
+            if (!problem.empty())
+              sr.error(sr.get("type"), "contact scheme '" + model.interfaces.back().scheme_name + "': " + problem);
+          } catch (const std::exception& e) {
+            sr.error(sr.get("type"), "contact scheme '" + model.interfaces.back().scheme_name + "': " + e.what());
+          }
+        }
       }
     }
   }
@@ -941,8 +1058,9 @@ static Model read_case_impl(const std::string& path, const CaseOptions& options,
     r.finish();
   }
 
-  if (YAML::Node f = top.get("fields"))
-    top.error(f, "'fields' (suction and other external fields) is not supported by this version of rhizo yet");
+  for (const auto& [name, f] : model.fields)
+    if (!used_fields.count(name))
+      model.warnings.push_back("fields." + name + " is defined but no material or interface law reads it");
   top.finish();
 
   // 12. Mesh sanity (inverted and degenerate elements, axisymmetric radius).

@@ -104,6 +104,14 @@ Problem::Problem(const Model& model, const Communicator& comm) : model_(model), 
     interfaces_.emplace_back(model_, i, partition_.node_owner, comm_.rank());
   pairing_changes_per_interface_.assign(interfaces_.size(), 0);
 
+  // 5. External fields of the materials (the reader checked that they exist).
+  std::size_t max_external = 0;
+  for (const Body& body : model_.bodies) {
+    body_fields_.push_back(model_.resolve_fields(body.material->external_variables()));
+    max_external = std::max(max_external, body_fields_.back().size());
+  }
+  external_.resize(max_external * static_cast<std::size_t>(kMaxQp));
+
   Ke_.resize(static_cast<std::size_t>(max_dofs) * max_dofs);
   Re_.resize(max_dofs);
   ue_.resize(max_dofs);
@@ -225,9 +233,25 @@ Status Problem::assemble(int step, double time, double dt) {
     in.body_force = body.density * model_.gravity;
     in.time = time;
     in.dt = dt;
+    const auto& fields = body_fields_[static_cast<std::size_t>(s.body)];
+    const int n_ext = static_cast<int>(fields.size());
+    in.n_external = n_ext;
+    in.external = n_ext > 0 ? external_.data() : nullptr;
+    const QuadratureRule& rule = quadrature(block.type);
     for (std::size_t k = 0; k < s.elements.size(); ++k) {
       const int* conn = block.element(s.elements[k]);
       gather(conn, nen, X.data());
+      // External variables at the integration points: reference position,
+      // end-of-step time; nodal fields use the element's shape functions.
+      for (int q = 0; n_ext > 0 && q < s.n_qp; ++q) {
+        const ShapeValues sv = shape(block.type, rule.xi[q]);
+        Vec3 Xq = Vec3::Zero();
+        for (int a = 0; a < nen; ++a) Xq += sv.N[a] * X[a];
+        for (int f = 0; f < n_ext; ++f)
+          external_[static_cast<std::size_t>(q * n_ext + f)] = fields[static_cast<std::size_t>(f)]->in_element(
+              std::span<const int>(conn, static_cast<std::size_t>(nen)),
+              std::span<const double>(sv.N.data(), static_cast<std::size_t>(nen)), Xq, time);
+      }
       const std::size_t p0 = k * s.n_qp;
       in.X = X.data();
       in.u = ue_.data();

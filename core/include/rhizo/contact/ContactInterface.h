@@ -22,6 +22,7 @@
 
 #include <memory>
 #include <span>
+#include <string>
 #include <vector>
 
 #include "rhizo/model/Model.h"
@@ -53,6 +54,11 @@ public:
   /// its slave nodes.
   ContactInterface(const Model& model, int index, std::span<const int> node_owner, int rank);
 
+  /// The scheme's input-time check (ContactScheme::check) of
+  /// model.interfaces[index] in the reference configuration: builds the
+  /// topology only (no penalties, no state). Empty if it passes.
+  static std::string check_scheme(const Model& model, int index);
+
   const InterfaceSpec& spec() const { return model_.interfaces[static_cast<std::size_t>(index_)]; }
   int n_points() const { return static_cast<int>(slave_nodes_.size()); }
   double normal_penalty() const { return eps_N_; }
@@ -83,6 +89,10 @@ public:
   bool owns(int point) const { return owned_[static_cast<std::size_t>(point)] != 0; }
 
 private:
+  struct TopologyOnly {};
+  ContactInterface(const Model& model, int index, TopologyOnly);
+  /// Slave and master nodes, areas, normals, facets and reference positions.
+  void build_topology();
   void update_positions(std::span<const double> u, std::span<const double> u_old);
   ContactSurfaces surfaces() const;
 
@@ -123,6 +133,11 @@ private:
   std::vector<double> block_k_, block_r_;
   std::vector<std::vector<int>> current_nodes_;  ///< per owned point, this evaluation (sorted)
   ContactKinematics kin_;
+  // External variables of the law (e.g. suction), from Model::fields, in
+  // the order of the law's external_variables(); evaluated at each point's
+  // slave node (reference position, end-of-step time) into external_.
+  std::vector<std::shared_ptr<const ScalarField>> external_fields_;
+  std::vector<double> external_;
 };
 
 }  // namespace rhizo

@@ -39,6 +39,10 @@ struct ElementInput {
   Vec3 body_force = Vec3::Zero();     ///< rho g per unit reference volume [N/m3]
   double time = 0.0;
   double dt = 0.0;
+  /// The material's external variables at each integration point,
+  /// n_qp * n_external values (point-major), or nullptr when it has none.
+  const double* external = nullptr;
+  int n_external = 0;
 };
 
 struct ElementOutput {

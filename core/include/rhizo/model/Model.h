@@ -6,14 +6,17 @@
 #include <algorithm>
 #include <array>
 #include <limits>
+#include <map>
 #include <memory>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "rhizo/linalg/LinearSystem.h"
 #include "rhizo/mesh/Mesh.h"
 #include "rhizo/model/Expression.h"
+#include "rhizo/model/Field.h"
 #include "rhizo/sdk/ConstitutiveModel.h"
 #include "rhizo/sdk/ContactScheme.h"
 #include "rhizo/sdk/InterfaceLaw.h"
@@ -174,6 +177,10 @@ struct Model {
   std::vector<TractionBC> tractions;
   std::vector<PressureBC> pressures;
   std::vector<InterfaceSpec> interfaces;
+  /// External fields by name (`fields:`, design §3): what the plugins'
+  /// external_variables() name. The reader checks that every name a law or
+  /// material needs is here; the host resolves the names before the run.
+  std::map<std::string, std::shared_ptr<const ScalarField>> fields;
   std::vector<std::string> side_set_names;  ///< stable order for the side-set indices above
   std::vector<StepSpec> steps;
   NewtonSettings newton;
@@ -185,6 +192,19 @@ struct Model {
   std::shared_ptr<const PluginManager> plugins;  ///< keeps the plugin libraries alive
 
   int dim() const { return mesh.dim; }
+
+  /// The fields for a plugin's external_variables(), in the same order.
+  /// Throws std::logic_error for a name that is not defined (the reader
+  /// reports that as bad input first).
+  std::vector<std::shared_ptr<const ScalarField>> resolve_fields(const std::vector<std::string>& names) const {
+    std::vector<std::shared_ptr<const ScalarField>> out;
+    for (const auto& n : names) {
+      const auto it = fields.find(n);
+      if (it == fields.end()) throw std::logic_error("external field '" + n + "' is not defined (fields:)");
+      out.push_back(it->second);
+    }
+    return out;
+  }
 };
 
 }  // namespace rhizo

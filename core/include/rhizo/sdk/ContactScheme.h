@@ -132,6 +132,15 @@ public:
   /// false if the point has none (unpaired); the host then treats it as open.
   virtual bool kinematics(const ContactSurfaces& surfaces, int slave, const ContactPairing& pairing,
                           ContactKinematics& out) const = 0;
+  /// Input-time check of the interface's topology in the reference
+  /// configuration (x = x_old = X; no search is built). Returns an empty
+  /// string if the scheme can discretise it, else a message for the user,
+  /// which the host reports as bad input at the scheme's `type:` line (e.g.
+  /// ntn: a slave node with no master node at its reference position).
+  virtual std::string check(const ContactSurfaces& surfaces) const {
+    (void)surfaces;
+    return {};
+  }
 };
 
 /// Spatial index over the master facets of one interface (bins over their

@@ -131,8 +131,12 @@ private:
   bool force_stick_ = false, update_pairing_ = true;
   int pairing_changes_ = 0;
   std::vector<int> pairing_changes_per_interface_;
+  // External fields of each body's material (Model::fields, in the order of
+  // its external_variables()), evaluated at the integration points of each
+  // element into external_ before its update.
+  std::vector<std::vector<std::shared_ptr<const ScalarField>>> body_fields_;
   // Scratch buffers, sized once (no allocation in the element loop).
-  std::vector<double> Ke_, Re_, ue_;
+  std::vector<double> Ke_, Re_, ue_, external_;
   std::vector<long long> dofs_;
 };
 
