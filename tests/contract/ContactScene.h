@@ -81,6 +81,11 @@ struct ContactScene {
     return node.side == ContactNode::slave ? slave_x[k][i] : master_x[k][i];
   }
 
+  /// Moves slave node k's reference position onto master node m's (after
+  /// build()): a conforming interface in the reference configuration, for
+  /// schemes that pair node to node there (ntn).
+  void conform_slave_reference(std::size_t k, std::size_t m) { slave_X[k] = master_X[m]; }
+
 private:
   std::vector<Vec3> slave_X, slave_normal, master_X;
   std::vector<int> offsets_, node_facets_;

@@ -27,6 +27,9 @@
 //   RigidMasterMotionPlusSlaveMotion
 //                             master translated rigidly by c over the step, slave
 //                             by c + δ: dg_T,α = τ_α · δ (the relative displacement).
+// A scheme that pairs once in the reference configuration (repairs() false:
+// ntn) gets scenes whose slave nodes coincide with master nodes in the
+// reference configuration (scene_for); the checks are the same.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -143,6 +146,24 @@ ContactScene make_scene(SceneKind kind, unsigned seed) {
   return sc;
 }
 
+/// The scene for `scheme`. A scheme that pairs once (repairs() false, ntn)
+/// pairs in the reference configuration, node to node, so its scene is
+/// conforming in the reference configuration: each slave node's reference
+/// position is that of the master node nearest to it now. The current and
+/// start-of-step positions, which the kinematics use, are unchanged; the
+/// re-pairing schemes ignore the reference positions of the slave nodes.
+ContactScene scene_for(const ContactScheme& scheme, SceneKind kind, unsigned seed) {
+  ContactScene sc = make_scene(kind, seed);
+  if (scheme.repairs()) return sc;
+  for (std::size_t k = 0; k < sc.slave_x.size(); ++k) {
+    std::size_t nearest = 0;
+    for (std::size_t m = 1; m < sc.master_x.size(); ++m)
+      if ((sc.master_x[m] - sc.slave_x[k]).norm() < (sc.master_x[nearest] - sc.slave_x[k]).norm()) nearest = m;
+    sc.conform_slave_reference(k, nearest);
+  }
+  return sc;
+}
+
 /// The carried tangent of trial t: none for even t, a fixed direction near
 /// the surface's first tangent otherwise.
 Vec3 reference_tangent(const ContactScene& sc, int trial) {
@@ -188,7 +209,7 @@ protected:
   void for_each_point(Check check) {
     for (SceneKind kind : scenes_for(*scheme_)) {
       for (int trial = 0; trial < kTrials; ++trial) {
-        ContactScene sc = make_scene(kind, 1000u * static_cast<unsigned>(kind) + static_cast<unsigned>(trial));
+        ContactScene sc = scene_for(*scheme_, kind, 1000u * static_cast<unsigned>(kind) + static_cast<unsigned>(trial));
         int n_paired = 0;
         for (int s = 0; s < static_cast<int>(sc.slave_x.size()); ++s) {
           SCOPED_TRACE(std::string(scene_name(kind)) + " trial " + std::to_string(trial) + " slave " +
@@ -324,7 +345,7 @@ TEST_P(ContactSchemeContract, FrameAndPointAreConsistent) {
 TEST_P(ContactSchemeContract, NoMotionGivesNoSlip) {
   for (SceneKind kind : scenes_for(*scheme_)) {
     for (int trial = 0; trial < kTrials; ++trial) {
-      ContactScene sc = make_scene(kind, 7u + 1000u * static_cast<unsigned>(kind) + static_cast<unsigned>(trial));
+      ContactScene sc = scene_for(*scheme_, kind, 7u + 1000u * static_cast<unsigned>(kind) + static_cast<unsigned>(trial));
       sc.slave_x_old = sc.slave_x;
       sc.master_x_old = sc.master_x;
       int n_paired = 0;
@@ -348,7 +369,7 @@ TEST_P(ContactSchemeContract, RigidMasterMotionPlusSlaveMotion) {
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   for (SceneKind kind : scenes_for(*scheme_)) {
     for (int trial = 0; trial < kTrials; ++trial) {
-      ContactScene sc = make_scene(kind, 13u + 1000u * static_cast<unsigned>(kind) + static_cast<unsigned>(trial));
+      ContactScene sc = scene_for(*scheme_, kind, 13u + 1000u * static_cast<unsigned>(kind) + static_cast<unsigned>(trial));
       // The step: the master translated by c, each slave node by c + δ_s.
       Vec3 c = Vec3::Zero(), delta = Vec3::Zero();
       for (int i = 0; i < sc.dim; ++i) c[i] = 0.05 * u(rng);
@@ -382,7 +403,7 @@ GTEST_ALLOW_UNINSTANTIATED_PARAMETERIZED_TEST(ContactSchemeContract);
 TEST(ContactSchemeRegistry, BuiltInSchemesAreRegistered) {
   ASSERT_TRUE(plugins().error.empty()) << "loading " << RHIZO_BUILD_PLUGIN_DIR << ": " << plugins().error;
   const std::vector<std::string> names = scheme_names();
-  for (const char* expected : {"nts", "nts_stabilised"})
+  for (const char* expected : {"ntn", "nts", "nts_stabilised"})
     EXPECT_NE(std::find(names.begin(), names.end(), expected), names.end())
         << "'" << expected << "' is not registered from " << RHIZO_BUILD_PLUGIN_DIR;
 }

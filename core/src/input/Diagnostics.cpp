@@ -81,14 +81,35 @@ int edit_distance(const std::string& a, const std::string& b) {
   return row[b.size()];
 }
 
+namespace {
+/// Optimal-string-alignment distance: Levenshtein plus adjacent
+/// transpositions at cost 1 (Damerau 1964). Only breaks ties in
+/// closest_match, so that "nst" suggests "nts" (a swap) over "ntn".
+int transposition_distance(const std::string& a, const std::string& b) {
+  std::vector<std::vector<int>> d(a.size() + 1, std::vector<int>(b.size() + 1, 0));
+  for (std::size_t i = 0; i <= a.size(); ++i) d[i][0] = static_cast<int>(i);
+  for (std::size_t j = 0; j <= b.size(); ++j) d[0][j] = static_cast<int>(j);
+  for (std::size_t i = 1; i <= a.size(); ++i)
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1])
+        d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
+    }
+  return d[a.size()][b.size()];
+}
+}  // namespace
+
 std::string closest_match(const std::string& word, const std::vector<std::string>& candidates) {
   const int threshold = std::max(2, static_cast<int>(word.size()) / 3);
   std::string best;
-  int best_distance = threshold + 1;
+  int best_distance = threshold + 1, best_swaps = 0;
   for (const auto& c : candidates) {
     const int d = edit_distance(word, c);
-    if (d < best_distance) {  // strict: the first of equally close candidates wins
+    // Equally close candidates: the one nearer with transpositions, then the first.
+    const int swaps = d <= best_distance ? transposition_distance(word, c) : 0;
+    if (d < best_distance || (d == best_distance && !best.empty() && swaps < best_swaps)) {
       best_distance = d;
+      best_swaps = swaps;
       best = c;
     }
   }
