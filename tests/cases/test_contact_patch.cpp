@@ -27,6 +27,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <ostream>
 
 #include "CaseRunner.h"
 
@@ -47,6 +48,8 @@ struct Choice {
   double far_bound;       ///< asserted max |sigma - sigma_exact| / p far from the interface
   const char* extra = "";  ///< an extra override
 };
+
+void PrintTo(const Choice& c, std::ostream* os) { *os << c.name; }  // test names, not bytes
 
 struct Patch {
   CaseResult run;
