@@ -14,24 +14,25 @@
 // lost and the contact force does not jump (Zavarise & De Lorenzis 2009 on the
 // defect of the classic scheme).
 // Pairing (Tomobe, Fujisawa & Murakami 2019, Soils and Foundations 59(6),
-// 1860-1874; plantFEM): anchored on the master node m nearest the slave node;
-// of the segments adjacent to m, the one whose projection has ξ ∈ [0, 1]
-// carries the point; at a tie the side indicator sign((x_s - x_m)·t_m) picks
-// it, t_m = the tangent at m. Hysteresis against ping-pong: while the previous
-// segment's projection stays in [-h, 1 + h], it is kept. Within that band the
-// segment is extrapolated past the vertex, so at a vertex where the surface
-// turns by θ the gap jumps by about h L sin θ when the node is re-paired
-// (measured in tests/unit/test_contact_schemes.cpp); hysteresis = 0 keeps g_N
-// and n continuous everywhere and suits masters with sharp vertices.
+// 1860-1874; plantFEM): anchored on a master node m; of the facets adjacent to
+// m, the one whose projection has ξ ∈ [0, 1] carries the point (at a tie: the
+// previous facet, else in 2-D the side indicator sign((x_s - x_m)·t_m), t_m =
+// the tangent at m). Hysteresis is on the anchor, not on the facet: the
+// previous anchor is kept while one of its facets carries the projection, and
+// the node re-anchors on the nearest master node only when the old anchor's
+// facets no longer carry it, or when the nearest node is closer than
+// (1 - h) times the distance to the old anchor and its facets carry it
+// (h = hysteresis). The carrying facet always contains the projection, so no
+// facet is extrapolated past a vertex and g_N and n stay continuous (an
+// earlier facet hysteresis, ξ ∈ [-h, 1 + h], made the gap jump by about
+// h L sin θ at a vertex that turns by θ).
 //
 // 3-D (solid, tri3 or quad4 facets): the same pairing with the facet normal
 // (a smooth 3-D field would give ~17 nodes per point, more than a contact
-// point holds): keep the previous facet while the projection stays inside it
-// extended by h of its parametric length; else the facet around the nearest
-// master node that contains the projection; else the one whose clamped
-// projection is nearest (this covers the dead zone at a convex edge by
-// extending the nearest facet's plane, with the normal jump of the classic
-// scheme).
+// point holds); if no facet around the anchor or from the search contains the
+// projection, the facet around the nearest node whose clamped projection is
+// nearest (this covers the dead zone at a convex edge by extending the
+// nearest facet's plane, with the normal jump of the classic scheme).
 //
 // In both: a node whose nearest master node is not on the facet containing its
 // projection is paired with the nearest containing facet found by the search.
@@ -57,10 +58,12 @@ public:
   static rhizo::ParameterSchema schema() {
     return rhizo::ParameterSchema(
                "node-to-segment contact with a smooth nodal-normal field in 2-D (no dead zone, no normal jump at "
-               "vertices) and pairing anchored on the nearest master node, with hysteresis (Tomobe et al. 2019)")
+               "vertices) and pairing anchored on the nearest master node, with hysteresis on the anchor "
+               "(Tomobe et al. 2019)")
         .optional("hysteresis", 0.05,
-                  "fraction of a facet's parametric length by which a projection may leave the current facet "
-                  "before the node is re-paired",
+                  "relative distance margin for re-anchoring: while the previous anchor node's facets still carry "
+                  "the projection, a node re-anchors on a nearer master node only if that node is closer than "
+                  "(1 - hysteresis) times the distance to the previous anchor (and its facets carry the projection)",
                   rhizo::Range::closed(0.0, 0.5), "-");
   }
 
@@ -72,84 +75,71 @@ public:
     if (!s.search)
       throw std::logic_error("contact scheme 'nts_stabilised': the host did not build ContactSurfaces::search");
     const Vec3& xs = s.slave_x[static_cast<std::size_t>(slave)];
-    const auto accept = [&](int facet, const nts::Projection& pr) {
-      pairing.facet = facet;
-      pairing.xi = pr.xi;
+    const int previous_facet = pairing.facet;
+    const auto accept = [&](int anchor, const Candidate& c) {
+      pairing.anchor = anchor;
+      pairing.facet = c.facet;
+      pairing.xi = c.projection.xi;
     };
+    const auto distance_to = [&](int m) { return (xs - s.master_x[static_cast<std::size_t>(m)]).norm(); };
 
-    // 1. Hysteresis: keep the previous facet while the projection is near it.
-    if (pairing.facet >= 0 && pairing.facet < s.n_facets()) {
-      const nts::Projection pr = project(s, slave, pairing.facet, pairing.xi);
-      if (pr.found && std::abs(pr.gap) <= s.search_radius && inside(s, pr, hysteresis_)) return accept(pairing.facet, pr);
+    // 1. Anchor hysteresis: keep the previous anchor while one of its facets
+    //    carries the projection, unless a nearer node is clearly nearer (by the
+    //    margin h) and its facets carry it too. The facet is always one that
+    //    contains the projection, so nothing is extrapolated.
+    const int nearest = s.search->nearest_node(s, xs);
+    const int old_anchor = pairing.anchor;
+    if (old_anchor >= 0 && old_anchor < s.n_master() && old_anchor != nearest) {
+      const Candidate kept = on_anchor(s, slave, old_anchor, previous_facet);
+      if (kept.facet >= 0) {
+        if (nearest >= 0 && distance_to(nearest) < (1.0 - hysteresis_) * distance_to(old_anchor)) {
+          const Candidate fresh = on_anchor(s, slave, nearest, previous_facet);
+          if (fresh.facet >= 0) return accept(nearest, fresh);
+        }
+        return accept(old_anchor, kept);
+      }
     }
     pairing.facet = -1;
+    pairing.anchor = nearest;
+    if (nearest < 0) return;
 
     // 2. Anchor on the nearest master node: the adjacent facet that contains
-    //    the projection, the side indicator at a tie (2-D).
-    const int m = s.search->nearest_node(s, xs);
-    pairing.anchor = m;
-    if (m < 0) return;
-    int best = -1;
-    nts::Projection best_pr;
-    int n_inside = 0;
-    for (int f : s.facets_of(m)) {
-      const nts::Projection pr = project(s, slave, f, Vec2::Zero());
-      if (!pr.found || std::abs(pr.gap) > s.search_radius || !inside(s, pr, nts::kInsideTolerance)) continue;
-      ++n_inside;
-      if (best < 0 || std::abs(pr.gap) < std::abs(best_pr.gap)) {
-        best = f;
-        best_pr = pr;
-      }
-    }
-    if (s.dim == 2 && n_inside > 1) {
-      // Side indicator: forward along the tangent at m is the segment that starts at m.
-      Vec3 n_m = Vec3::Zero();
-      for (int f : s.facets_of(m)) {
-        const int* fn = s.facet(f);
-        const Vec3 a = s.master_x[static_cast<std::size_t>(fn[1])] - s.master_x[static_cast<std::size_t>(fn[0])];
-        n_m += Vec3(a[1], -a[0], 0.0).normalized();
-      }
-      const Vec3 t_m(-n_m[1], n_m[0], 0.0);
-      const bool forward = (xs - s.master_x[static_cast<std::size_t>(m)]).dot(t_m) >= 0.0;
-      for (int f : s.facets_of(m)) {
-        if (s.facet(f)[forward ? 0 : 1] != m) continue;
-        const nts::Projection pr = project(s, slave, f, Vec2::Zero());
-        if (pr.found && std::abs(pr.gap) <= s.search_radius && inside(s, pr, nts::kInsideTolerance))
-          return accept(f, pr);
-      }
-    }
-    if (best >= 0) return accept(best, best_pr);
+    //    the projection (the side indicator at a tie, 2-D).
+    const Candidate fresh = on_anchor(s, slave, nearest, previous_facet);
+    if (fresh.facet >= 0) return accept(nearest, fresh);
 
-    // 3. The nearest facet found by the search that contains the projection.
+    // 3. The nearest facet found by the search that contains the projection,
+    //    anchored on its node nearest the slave.
+    Candidate best;
     thread_local std::vector<int> near;
     s.search->facets_near(xs, near);
     for (int f : near) {
       const nts::Projection pr = project(s, slave, f, Vec2::Zero());
-      if (!pr.found || std::abs(pr.gap) > s.search_radius || !inside(s, pr, nts::kInsideTolerance)) continue;
-      if (best < 0 || std::abs(pr.gap) < std::abs(best_pr.gap)) {
-        best = f;
-        best_pr = pr;
-      }
+      if (!carries(s, pr)) continue;
+      if (best.facet < 0 || std::abs(pr.gap) < std::abs(best.projection.gap)) best = {f, pr};
     }
-    if (best >= 0 || s.dim == 2) {
-      if (best >= 0) accept(best, best_pr);
-      return;
+    if (best.facet >= 0) {
+      const int* fn = s.facet(best.facet);
+      int anchor = fn[0];
+      for (int k = 1; k < s.nodes_per_facet; ++k)
+        if (distance_to(fn[k]) < distance_to(anchor)) anchor = fn[k];
+      return accept(anchor, best);
     }
+    if (s.dim == 2) return;
 
-    // 4. 3-D: the facet around m whose clamped projection is nearest.
+    // 4. 3-D: the facet around the nearest node whose clamped projection is nearest.
     double best_distance = std::numeric_limits<double>::infinity();
-    for (int f : s.facets_of(m)) {
+    for (int f : s.facets_of(nearest)) {
       const nts::Projection pr = project(s, slave, f, Vec2::Zero());
       if (!pr.found) continue;
       const Vec2 clamped = nts::clamp_to_facet(s.dim, s.nodes_per_facet, pr.xi);
       const double distance = (xs - nts::point_on_facet(s, f, clamped)).norm();
       if (distance <= s.search_radius && distance < best_distance) {
-        best = f;
-        best_pr = pr;
+        best = {f, pr};
         best_distance = distance;
       }
     }
-    if (best >= 0) accept(best, best_pr);
+    if (best.facet >= 0) accept(nearest, best);
   }
 
   bool kinematics(const rhizo::ContactSurfaces& s, int slave, const rhizo::ContactPairing& pairing,
@@ -160,15 +150,56 @@ public:
   }
 
 private:
+  struct Candidate {
+    int facet = -1;
+    nts::Projection projection;
+  };
+
   static nts::Projection project(const rhizo::ContactSurfaces& s, int slave, int facet, const Vec2& xi_start) {
     if (s.dim == 2) return nts::project_on_smooth_segment(s, slave, facet);
     return nts::project_on_facet(s, slave, facet, xi_start);
   }
-  static bool inside(const rhizo::ContactSurfaces& s, const nts::Projection& pr, double extension) {
-    return nts::inside_facet(s.dim, s.nodes_per_facet, pr.xi, extension);
+
+  /// The projection exists, lies inside the facet and within the search radius.
+  static bool carries(const rhizo::ContactSurfaces& s, const nts::Projection& pr) {
+    return pr.found && std::abs(pr.gap) <= s.search_radius &&
+           nts::inside_facet(s.dim, s.nodes_per_facet, pr.xi, nts::kInsideTolerance);
   }
 
-  double hysteresis_ = 0.05;  ///< h, fraction of a facet's parametric length [-]
+  /// Of the facets adjacent to master node m, the one that carries the
+  /// projection of the slave node. If several do: the previous facet (a
+  /// zero-width band, so nothing is extrapolated), else in 2-D the side
+  /// indicator sign((x_s - x_m)·t_m), forward being the segment that starts at
+  /// m, else the smallest |g_N|.
+  static Candidate on_anchor(const rhizo::ContactSurfaces& s, int slave, int m, int previous_facet) {
+    Candidate best;
+    int n_inside = 0;
+    for (int f : s.facets_of(m)) {
+      const nts::Projection pr = project(s, slave, f, Vec2::Zero());
+      if (!carries(s, pr)) continue;
+      ++n_inside;
+      if (f == previous_facet) return {f, pr};
+      if (best.facet < 0 || std::abs(pr.gap) < std::abs(best.projection.gap)) best = {f, pr};
+    }
+    if (s.dim != 2 || n_inside < 2) return best;
+    Vec3 n_m = Vec3::Zero();
+    for (int f : s.facets_of(m)) {
+      const int* fn = s.facet(f);
+      const Vec3 a = s.master_x[static_cast<std::size_t>(fn[1])] - s.master_x[static_cast<std::size_t>(fn[0])];
+      n_m += Vec3(a[1], -a[0], 0.0).normalized();
+    }
+    const Vec3 t_m(-n_m[1], n_m[0], 0.0);
+    const Vec3& xs = s.slave_x[static_cast<std::size_t>(slave)];
+    const bool forward = (xs - s.master_x[static_cast<std::size_t>(m)]).dot(t_m) >= 0.0;
+    for (int f : s.facets_of(m)) {
+      if (s.facet(f)[forward ? 0 : 1] != m) continue;
+      const nts::Projection pr = project(s, slave, f, Vec2::Zero());
+      if (carries(s, pr)) return {f, pr};
+    }
+    return best;
+  }
+
+  double hysteresis_ = 0.05;  ///< h, relative distance margin for re-anchoring [-]
 };
 
 void register_nts_stabilised(rhizo::Registrar& registrar) {

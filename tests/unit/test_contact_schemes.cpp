@@ -2,7 +2,7 @@
 // docs/theory/contact_schemes.md): the dead zone of the classic scheme at a
 // convex vertex and how the stabilised one closes it, the continuity of the
 // stabilised gap and normal across a vertex, identical kinematics on a flat
-// master, and the pairing hysteresis. The derivatives of both schemes are
+// master, and the anchor hysteresis of the stabilised pairing. The derivatives of both schemes are
 // checked by the contract tests (tests/contract/test_contact_scheme_contract.cpp).
 #include <gtest/gtest.h>
 
@@ -116,10 +116,13 @@ TEST_F(ContactSchemes, StabilisedGapNormalAndSlipAreContinuousAcrossAVertex) {
 
   // Along a path across the vertex the stabilised pairing never loses the
   // node and gap and normal change continuously; the classic one loses it.
-  // Without hysteresis: a kept segment is extrapolated beyond the vertex, and
-  // at this sharp (71 degree) vertex the gap then jumps by 0.077 when the node
-  // is re-paired at xi = 1 + h with h = 0.05 (docs/theory/contact_schemes.md §4.1).
-  const auto no_hysteresis = scheme("nts_stabilised", 0.0);
+  // With the default hysteresis (h = 0.05), which is on the anchor node: an
+  // earlier hysteresis on the segment extrapolated it past this sharp
+  // (71 degree) vertex, and the gap jumped by 0.077 on re-pairing
+  // (docs/theory/contact_schemes.md §4.1). Both margins must give it.
+  for (double h : {0.0, 0.05, 0.5}) {
+  SCOPED_TRACE("hysteresis " + std::to_string(h));
+  const auto stabilised_h = scheme("nts_stabilised", h);
   const double dx = 1e-3;
   const Vec3 tangent(-n_m[1], n_m[0], 0.0);
   ContactPairing pairing, classic_pairing;
@@ -127,7 +130,8 @@ TEST_F(ContactSchemes, StabilisedGapNormalAndSlipAreContinuousAcrossAVertex) {
   int n_lost_classic = 0;
   for (int i = 0; i <= 200; ++i) {
     sc.slave_x[0] = sc.master_x[1] + 0.05 * n_m + (-0.1 + i * dx) * tangent;
-    const ContactKinematics k = paired(*no_hysteresis, sc, 0, pairing);
+    const ContactKinematics k = paired(*stabilised_h, sc, 0, pairing);
+    EXPECT_TRUE(k.xi[0] >= 0.0 && k.xi[0] <= 1.0) << "step " << i << ": the carrying segment contains the projection";
     if (i > 0) {
       EXPECT_LT(std::abs(k.gap - last.gap), 2.0 * dx) << "step " << i;
       EXPECT_LT((k.normal - last.normal).norm(), 0.05) << "step " << i;
@@ -137,6 +141,7 @@ TEST_F(ContactSchemes, StabilisedGapNormalAndSlipAreContinuousAcrossAVertex) {
     n_lost_classic += classic_pairing.facet < 0;
   }
   EXPECT_GT(n_lost_classic, 10);
+  }
 }
 
 TEST_F(ContactSchemes, FlatMasterGivesTheClassicKinematics) {
@@ -169,34 +174,66 @@ TEST_F(ContactSchemes, FlatMasterGivesTheClassicKinematics) {
   }
 }
 
-TEST_F(ContactSchemes, HysteresisKeepsTheFacetSlightlyBeyondItsEnd) {
+TEST_F(ContactSchemes, AnchorHysteresisKeepsTheAnchorWhileItsSegmentsCarryTheProjection) {
+  // A flat master y = 0 with nodes at x = 2, 1, 0, -1 (node k at x = 2 - k);
+  // segment f runs from node f to node f + 1.
   ContactScene sc;
   for (double x : {2.0, 1.0, 0.0, -1.0}) sc.add_master({x, 0.0, 0.0});
   sc.facets = {0, 1, 1, 2, 2, 3};
-  sc.add_slave({0.975, 0.1, 0.0});  // ξ = 1.025 on facet 0, 0.025 on facet 1
+  sc.add_slave({0.49, 0.1, 0.0});  // on segment 1, nearest node 2, just past the midpoint from node 1
   sc.build();
 
-  const auto pair_from = [&](const ContactScheme& scheme, int previous) {
+  const auto pair_from = [&](const ContactScheme& scheme, int anchor, int facet) {
     ContactPairing p;
-    p.facet = previous;
-    p.xi = {1.0, 0.0};
+    p.anchor = anchor;
+    p.facet = facet;
     scheme.pair(sc.surfaces(), 0, p);
     return p;
   };
+  // Distances to node 1 and node 2: 0.520 and 0.500; 0.500 > 0.95 * 0.520.
   const auto stabilised = scheme("nts_stabilised");  // h = 0.05
-  const ContactPairing kept = pair_from(*stabilised, 0);
-  EXPECT_EQ(kept.facet, 0);
-  EXPECT_NEAR(kept.xi[0], 1.025, 1e-12);
-  ContactKinematics k;
-  ASSERT_TRUE(stabilised->kinematics(sc.surfaces(), 0, kept, k));
-  EXPECT_NEAR(k.gap, 0.1, 1e-12);
-  EXPECT_NEAR(k.xi[0], 1.025, 1e-12);
-  EXPECT_EQ(pair_from(*stabilised, -1).facet, 1) << "a fresh pairing takes the facet that contains the projection";
-  EXPECT_EQ(pair_from(*scheme("nts_stabilised", 0.0), 0).facet, 1) << "no hysteresis";
-  EXPECT_EQ(pair_from(*scheme("nts"), 0).facet, 1) << "the classic scheme has no hysteresis";
+  const ContactPairing kept = pair_from(*stabilised, 1, 1);
+  EXPECT_EQ(kept.anchor, 1) << "the nearer node is not nearer by the margin";
+  EXPECT_EQ(kept.facet, 1);
+  EXPECT_NEAR(kept.xi[0], 0.51, 1e-12);
+  const ContactPairing moved = pair_from(*scheme("nts_stabilised", 0.0), 1, 1);
+  EXPECT_EQ(moved.anchor, 2) << "no margin: the nearest node";
+  EXPECT_EQ(moved.facet, 1) << "the anchor moved, the carrying segment did not";
+  EXPECT_EQ(pair_from(*stabilised, -1, -1).anchor, 2) << "a fresh pairing anchors on the nearest node";
 
-  sc.slave_x[0] = {0.9, 0.1, 0.0};  // ξ = 1.1 on facet 0: beyond h
-  EXPECT_EQ(pair_from(*stabilised, 0).facet, 1);
+  // Nearer by more than the margin (0.461 < 0.95 * 0.559): re-anchored.
+  sc.slave_x[0] = {0.45, 0.1, 0.0};
+  EXPECT_EQ(pair_from(*stabilised, 1, 1).anchor, 2);
+
+  // Past node 2, on segment 2: node 1's segments no longer carry the
+  // projection (ξ = 1.3 on segment 1), so the node re-anchors and re-pairs,
+  // even from a large margin; nothing is extrapolated.
+  sc.slave_x[0] = {-0.3, 0.1, 0.0};
+  const ContactPairing repaired = pair_from(*scheme("nts_stabilised", 0.5), 1, 1);
+  EXPECT_EQ(repaired.anchor, 2);
+  EXPECT_EQ(repaired.facet, 2);
+  EXPECT_NEAR(repaired.xi[0], 0.3, 1e-12);
+  EXPECT_EQ(pair_from(*scheme("nts"), 1, 1).facet, 2) << "the classic scheme has no hysteresis";
+}
+
+TEST_F(ContactSchemes, AtAVertexTheAnchorKeepsThePreviousSegment) {
+  // A slave node exactly on the nodal normal of a convex vertex: both
+  // segments carry the projection (ξ = 1 on one, 0 on the other) with the same
+  // kinematics; the previous segment is kept, so a node that sits on a vertex
+  // does not flip between them from one Newton iteration to the next.
+  ContactScene sc = convex_vertex();
+  sc.slave_x[0] = sc.master_x[1] + 0.05 * nodal_normal_at_vertex(sc);
+  sc.slave_x_old[0] = sc.slave_x[0];
+  sc.build();
+  const auto stabilised = scheme("nts_stabilised");
+  for (int previous : {0, 1}) {
+    ContactPairing p;
+    p.anchor = 1;
+    p.facet = previous;
+    stabilised->pair(sc.surfaces(), 0, p);
+    EXPECT_EQ(p.facet, previous);
+    EXPECT_EQ(p.anchor, 1);
+  }
 }
 
 TEST_F(ContactSchemes, HysteresisIsAnOptionalParameterInAHalfUnitRange) {
