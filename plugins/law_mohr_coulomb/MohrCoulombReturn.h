@@ -8,7 +8,8 @@
 // design §5; the elasto-plastic analogy of Wriggers 2006, ch. 5):
 //   normal     p_N = eps_N <-g_N>                        (g_N < 0: penetration)
 //   trial      t_T^tr = t_T^n + eps_T dg_T               (t_T^n from the old state)
-//   yield      f = |t_T^tr| - (mu p_N + c)               (thesis eq. 8)
+//   yield      f = |t_T^tr| - (mu p_N + c_eff)           (thesis eq. 8)
+//   cohesion   c_eff = c min(1, p_N / p_c),  p_c = onset c  (see "Cohesion onset")
 //   stick      f <= 0:  t_T = t_T^tr,  g_T^slip unchanged                (eqs. 9, 11)
 //   slip       f > 0:   t_T = (mu p_N + c) n,  n = t_T^tr / |t_T^tr|    (eq. 10)
 //                       g_T^slip += dgamma n,  dgamma = f / eps_T        (eq. 12)
@@ -18,7 +19,7 @@
 // state fixed):
 //   contact  dp_N/dg_N = -eps_N
 //   stick    dt_T/dg_N = 0,                    dt_T/d(dg_T) = eps_T I
-//   slip     dt_T/dg_N = -mu eps_N n           (through p_N),
+//   slip     dt_T/dg_N = -(mu + dc_eff/dp_N) eps_N n   (through p_N),
 //            dt_T/d(dg_T) = (mu p_N + c) / |t_T^tr| eps_T (I - n n^T)
 //            (in 2-D, n_tangential = 1, I - n n^T = 0: a sliding point has no
 //            tangential stiffness, only the coupling to g_N).
@@ -38,6 +39,15 @@
 // reset to zero, so a point that re-closes starts in stick from zero traction.
 // The plastic slip and the accumulated slip record frictional sliding only and
 // are kept unchanged while the gap is open.
+//
+// Cohesion onset. With c_eff = c for any p_N >= 0 the slip limit jumps from
+// c to 0 when a point opens, so a point at g_N = 0 under shear has no
+// equilibrium Newton can find (the residual is discontinuous in u; seen on a
+// pull-out from an elastic soil, where the pressure near the free surface
+// falls to zero while the interface slips). The cohesion is therefore
+// mobilised linearly with the contact pressure up to p_c = onset * c, and in
+// full above it: the limit mu p_N + c_eff is then continuous in g_N. onset = 0
+// is the discontinuous law of the thesis.
 //
 // force_stick (the host's first Newton phase, design §4): a point in contact
 // returns the stick response whatever f is; an open point stays open.
@@ -108,10 +118,11 @@ inline Status reject(ConstStateView old_state, StateView new_state, InterfaceRes
 
 }  // namespace detail
 
-/// The return mapping above with friction coefficient `mu` and the cohesion
-/// `cohesion` in force at this update (both >= 0).
-inline Status update(const InterfacePointInput& in, double mu, double cohesion, ConstStateView old_state,
-                     StateView new_state, InterfaceResponse& out) {
+/// The return mapping above with friction coefficient `mu`, the cohesion
+/// `cohesion` in force at this update (both >= 0), and the cohesion onset
+/// ratio `onset` >= 0 (p_c = onset * cohesion).
+inline Status update(const InterfacePointInput& in, double mu, double cohesion, double onset,
+                     ConstStateView old_state, StateView new_state, InterfaceResponse& out) {
   using detail::reject;
   const int n = in.n_tangential;
   if (old_state.size() < static_cast<std::size_t>(kStateSize) ||
@@ -122,7 +133,8 @@ inline Status update(const InterfacePointInput& in, double mu, double cohesion, 
   const Vec2 dg = n == 1 ? Vec2(in.slip_increment[0], 0.0) : in.slip_increment;
   if (!std::isfinite(g_N) || !dg.allFinite() || !(eps_N >= 0.0) || !(eps_T >= 0.0) || !std::isfinite(eps_N) ||
       !std::isfinite(eps_T) || !(mu >= 0.0) || !(cohesion >= 0.0) || !std::isfinite(mu) ||
-      !std::isfinite(cohesion) || !detail::all_finite(old_state, kStateSize))
+      !std::isfinite(cohesion) || !(onset >= 0.0) || !std::isfinite(onset) ||
+      !detail::all_finite(old_state, kStateSize))
     return reject(old_state, new_state, out);
 
   const auto at = [](int i) { return static_cast<std::size_t>(i); };
@@ -145,7 +157,11 @@ inline Status update(const InterfacePointInput& in, double mu, double cohesion, 
   // Contact.
   const double p_N = -eps_N * g_N;
   const Vec2 t_trial = t_old + eps_T * dg;
-  const double limit = mu * p_N + cohesion;  // slip limit mu p_N + c
+  // Slip limit mu p_N + c_eff and its slope d(limit)/d(p_N).
+  const double p_c = onset * cohesion;
+  const bool ramp = p_N < p_c;
+  const double limit = mu * p_N + (ramp ? cohesion * p_N / p_c : cohesion);
+  const double dlimit_dp = mu + (ramp ? cohesion / p_c : 0.0);
   const double norm = n == 1 ? std::abs(t_trial[0]) : std::hypot(t_trial[0], t_trial[1]);
   if (!std::isfinite(p_N) || !t_trial.allFinite() || !std::isfinite(limit) || !std::isfinite(norm) ||
       !std::isfinite(mu * eps_N))
@@ -168,7 +184,7 @@ inline Status update(const InterfacePointInput& in, double mu, double cohesion, 
   const Vec2 dir = t_trial / norm;
   const double ratio = limit / norm;  // in [0, 1)
   out.tangential_traction = limit * dir;
-  out.dtT_dgN = -mu * eps_N * dir;
+  out.dtT_dgN = -dlimit_dp * eps_N * dir;
   if (n == 2) out.dtT_dgT = ratio * eps_T * (Mat2::Identity() - dir * dir.transpose());
   out.status = ContactStatus::slip;
   // With eps_T = 0 there is no elastic spring to measure the slip by: the

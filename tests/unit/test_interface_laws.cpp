@@ -94,10 +94,13 @@ protected:
           << name << " is not registered from " << RHIZO_BUILD_PLUGIN_DIR;
   }
 
-  static std::shared_ptr<const InterfaceLaw> mohr_coulomb(double mu = kMu, double c = kC) {
+  /// onset = 0: the thesis's law, full cohesion at any contact pressure (the
+  /// closed forms below); the onset ramp has its own test.
+  static std::shared_ptr<const InterfaceLaw> mohr_coulomb(double mu = kMu, double c = kC, double onset = 0.0) {
     Parameters p;
     p.set("friction_coefficient", mu);
     p.set("cohesion", c);
+    p.set("cohesion_onset", onset);
     return manager_->make_interface_law("mohr_coulomb", p);
   }
   static std::shared_ptr<const InterfaceLaw> vilar_law(double mu = kMu) {
@@ -113,6 +116,7 @@ protected:
     for (const auto& spec : manager_->find(rhizo::PluginKind::interface_law, "mohr_coulomb_vilar")->schema.specs())
       if (!spec.required) p.set(spec.name, spec.default_value, false);
     p.set("cohesion_saturated", kCSat);
+    p.set("cohesion_onset", 0.0);
     return p;
   }
 
@@ -514,6 +518,22 @@ TEST_F(InterfaceLaws, VilarParameterErrorsNameTheKey) {
   linear.set("b", 0.0);
   const auto law = manager_->make_interface_law("mohr_coulomb_vilar", linear);
   EXPECT_REL(cohesion_at(law, 1.0e4), kCSat + 1.0e4 / 2.0, kTight);
+}
+
+// Cohesion onset (plugins/law_mohr_coulomb/MohrCoulombReturn.h): the cohesion
+// grows linearly with the contact pressure up to p_c = onset c, so the slip
+// limit mu p_N + c_eff goes continuously to 0 as a point opens, with slope
+// d(limit)/d(p_N) = mu + c / p_c below p_c.
+TEST_F(InterfaceLaws, CohesionOnsetMakesTheSlipLimitContinuous) {
+  const double onset = 0.1, p_c = onset * kC;
+  for (double p : {0.0, 0.25 * p_c, 0.5 * p_c, p_c, 4.0 * p_c}) {
+    Point point(mohr_coulomb(kMu, kC, onset), 1);
+    const InterfaceResponse r = point.step(-p / kEpsN, 1.0e-2);  // far beyond the elastic slip: slips
+    ASSERT_EQ(r.status, ContactStatus::slip) << p;
+    const double c_eff = kC * std::min(1.0, p / p_c);
+    EXPECT_NEAR(r.tangential_traction[0], kMu * p + c_eff, kTight * kC) << p;
+    if (p < p_c) EXPECT_REL(r.dtT_dgN[0], -(kMu + kC / p_c) * kEpsN, kTight);
+  }
 }
 
 }  // namespace
