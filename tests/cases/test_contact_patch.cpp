@@ -131,14 +131,12 @@ INSTANTIATE_TEST_SUITE_P(
                       Choice{"nts_stabilised", "lower_top", "upper_bottom", "nts_stabilised_slave_coarse", 0.15, 0.025}),
     [](const ::testing::TestParamInfo<Choice>& info) { return std::string(info.param.name); });
 
-// Known defect, reported (cases/contact_patch/README.md, "nts at the end of
-// the master surface"): with eps_N = 1e11 the slave node at x = 0, which
-// penetrates the first master segment by ~1e-7 m, projects to xi ~ -1e-10 on
-// it (the segment tilts by ~1e-4) and is lost by nts's inside test
-// (tolerance 1e-10 in xi); the load step then does not converge. Run with
-// --gtest_also_run_disabled_tests to reproduce.
+// A penetrating slave node on the master's end node projects just outside the
+// end segment (by |g_N| tan(tilt) / h); nts once lost it there at
+// eps_N = 1e11 and the load step failed. Its inside test now allows that
+// overshoot (plugins/contact_nts/Nts.cpp); these runs keep it fixed.
 INSTANTIATE_TEST_SUITE_P(
-    DISABLED_NtsLosesTheEndNode, ContactPatch,
+    EndNodeAtLowerPenalty, ContactPatch,
     ::testing::Values(Choice{"nts", "upper_bottom", "lower_top", "nts_slave_fine_eps_1e11", 0.11, 0.010,
                              "interfaces.patch.scheme.normal_penalty=1e11"},
                       Choice{"nts", "lower_top", "upper_bottom", "nts_slave_coarse_eps_1e11", 0.15, 0.025,
