@@ -3,8 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <sstream>
 #include <stdexcept>
 
+#include "rhizo/contact/Embedding.h"
 #include "rhizo/fem/Shape.h"
 #include "rhizo/linalg/LinearSystem.h"
 
@@ -37,6 +39,7 @@ double facet_size(const Mesh& mesh, const SideSet& ss, int f) {
 /// the diagonal of the tangent dP/dF at F = I (lambda + 2 mu and mu for an
 /// isotropic elastic material).
 std::pair<double, double> initial_moduli(const Body& body, const Vec3& X, int dim) {
+  if (body.is_root()) return {body.root->young_modulus, body.root->young_modulus};  // a bar: E both ways
   const auto vars = body.material->state_variables();
   std::vector<double> s(static_cast<std::size_t>(state_size(vars)), 0.0), s_new;
   int off = 0;
@@ -67,9 +70,105 @@ std::string ContactInterface::check_scheme(const Model& model, int index) {
   return ci.spec().scheme->check(ci.surfaces());
 }
 
+void ContactInterface::build_embedded_topology() {
+  const Model& model = model_;
+  const InterfaceSpec& in = spec();
+  const Mesh& mesh = model.mesh;
+  const Body& root_body = model.bodies.at(static_cast<std::size_t>(in.slave_body));
+  const RootSpec& root = *root_body.root;
+  const ElementBlock& block = mesh.blocks.at(static_cast<std::size_t>(in.master_block));
+  embedded_ = true;
+
+  // Slave side: the root nodes, each carrying the perimeter 2 pi R times its
+  // tributary length (half of each adjacent element), and the root's
+  // reference tangent (the mean direction of the adjacent elements).
+  slave_nodes_ = root.nodes;
+  std::sort(slave_nodes_.begin(), slave_nodes_.end());
+  slave_nodes_.erase(std::unique(slave_nodes_.begin(), slave_nodes_.end()), slave_nodes_.end());
+  const int ns = static_cast<int>(slave_nodes_.size());
+  slave_area_.assign(static_cast<std::size_t>(ns), 0.0);
+  slave_tangent_.assign(static_cast<std::size_t>(ns), Vec3::Zero());
+  slave_normal_.assign(static_cast<std::size_t>(ns), Vec3::Zero());
+  const double perimeter = 2.0 * std::numbers::pi * root.radius;
+  h_slave_ = 0.0;
+  for (const auto& seg : root.segments) {
+    const Vec3 d = mesh.nodes[seg[1]] - mesh.nodes[seg[0]];
+    const double L = d.norm();
+    h_slave_ += L / static_cast<double>(root.segments.size());
+    for (int k = 0; k < 2; ++k) {
+      const std::size_t p = static_cast<std::size_t>(local_index(slave_nodes_, seg[k]));
+      slave_area_[p] += 0.5 * L * perimeter;
+      slave_tangent_[p] += d / L;
+    }
+  }
+  for (std::size_t p = 0; p < slave_tangent_.size(); ++p) {
+    Vec3& t = slave_tangent_[p];
+    if (t.norm() > 0) t.normalize();
+    if (dim_ == 2) slave_normal_[p] = Vec3(-t[1], t[0], 0.0);
+  }
+
+  // Master side: the soil block's cells, local numbering.
+  const int nen = cell_n_nodes(block.type);
+  nodes_per_cell_ = nen;
+  cell_type_ = block.type == CellType::tri3    ? MasterCellType::tri3
+               : block.type == CellType::quad4 ? MasterCellType::quad4
+               : block.type == CellType::tet4  ? MasterCellType::tet4
+                                               : MasterCellType::hex8;
+  master_nodes_ = block.connectivity;
+  std::sort(master_nodes_.begin(), master_nodes_.end());
+  master_nodes_.erase(std::unique(master_nodes_.begin(), master_nodes_.end()), master_nodes_.end());
+  master_cells_.resize(block.connectivity.size());
+  for (std::size_t k = 0; k < block.connectivity.size(); ++k) master_cells_[k] = local_index(master_nodes_, block.connectivity[k]);
+  const int nm = static_cast<int>(master_nodes_.size());
+  master_facets_.clear();
+  nodes_per_facet_ = 2;
+  node_facet_offsets_.assign(static_cast<std::size_t>(nm) + 1, 0);
+  node_facets_.clear();
+  h_master_ = 0.0;
+  for (int e = 0; e < block.n_elements(); ++e) {
+    Vec3 lo = Vec3::Constant(1e300), hi = Vec3::Constant(-1e300);
+    for (int a = 0; a < nen; ++a) {
+      lo = lo.cwiseMin(mesh.nodes[block.element(e)[a]]);
+      hi = hi.cwiseMax(mesh.nodes[block.element(e)[a]]);
+    }
+    h_master_ += (hi - lo).head(dim_).maxCoeff() / block.n_elements();
+  }
+
+  slave_X_.resize(static_cast<std::size_t>(ns));
+  for (int p = 0; p < ns; ++p) slave_X_[static_cast<std::size_t>(p)] = mesh.nodes[slave_nodes_[static_cast<std::size_t>(p)]];
+  master_X_.resize(static_cast<std::size_t>(nm));
+  for (int m = 0; m < nm; ++m) master_X_[static_cast<std::size_t>(m)] = mesh.nodes[master_nodes_[static_cast<std::size_t>(m)]];
+  slave_x_ = slave_x_old_ = slave_X_;
+  master_x_ = master_x_old_ = master_X_;
+
+  // Embedding: the soil cell of every root node, fixed for the run.
+  const std::vector<EmbeddedPoint> located = locate_points(mesh, block, slave_X_);
+  slave_cell_.assign(static_cast<std::size_t>(ns), -1);
+  slave_weights_.assign(static_cast<std::size_t>(ns) * nen, 0.0);
+  for (int p = 0; p < ns; ++p) {
+    const EmbeddedPoint& ep = located[static_cast<std::size_t>(p)];
+    if (ep.cell < 0) {
+      const Vec3& X = slave_X_[static_cast<std::size_t>(p)];
+      std::ostringstream os;
+      os << "root '" << root_body.name << "': node " << slave_nodes_[static_cast<std::size_t>(p)] + 1 << " at (" << X[0]
+         << ", " << X[1];
+      if (dim_ == 3) os << ", " << X[2];
+      os << ") lies outside the soil block '" << block.name
+         << "' (every root node must be inside a cell of the master block)";
+      throw std::runtime_error(os.str());
+    }
+    slave_cell_[static_cast<std::size_t>(p)] = ep.cell;
+    for (int a = 0; a < nen; ++a) slave_weights_[static_cast<std::size_t>(p) * nen + a] = ep.N[static_cast<std::size_t>(a)];
+  }
+}
+
 void ContactInterface::build_topology() {
   const Model& model = model_;
   const InterfaceSpec& in = spec();
+  if (in.embedded) {
+    build_embedded_topology();
+    return;
+  }
   const Mesh& mesh = model.mesh;
   const SideSet& slave = mesh.side_sets.at(in.slave);
   const SideSet& master = mesh.side_sets.at(in.master);
@@ -152,8 +251,6 @@ ContactInterface::ContactInterface(const Model& model, int index, std::span<cons
   build_topology();
   const InterfaceSpec& in = spec();
   const Mesh& mesh = model.mesh;
-  const SideSet& slave = mesh.side_sets.at(in.slave);
-  const SideSet& master = mesh.side_sets.at(in.master);
   const int ns = static_cast<int>(slave_nodes_.size());
 
   owned_.assign(static_cast<std::size_t>(ns), 0);
@@ -165,15 +262,23 @@ ContactInterface::ContactInterface(const Model& model, int index, std::span<cons
 
   // Facet sizes: the search radius and the `auto` penalties.
   double h_slave = 0.0, h_master = 0.0, h_max = 0.0;
-  for (int f = 0; f < slave.n_facets(); ++f) {
-    const double h = facet_size(mesh, slave, f);
-    h_slave += h / slave.n_facets();
-    h_max = std::max(h_max, h);
-  }
-  for (int f = 0; f < master.n_facets(); ++f) {
-    const double h = facet_size(mesh, master, f);
-    h_master += h / master.n_facets();
-    h_max = std::max(h_max, h);
+  if (embedded_) {
+    h_slave = h_slave_;
+    h_master = h_master_;
+    h_max = std::max(h_slave, h_master);
+  } else {
+    const SideSet& slave = mesh.side_sets.at(in.slave);
+    const SideSet& master = mesh.side_sets.at(in.master);
+    for (int f = 0; f < slave.n_facets(); ++f) {
+      const double h = facet_size(mesh, slave, f);
+      h_slave += h / slave.n_facets();
+      h_max = std::max(h_max, h);
+    }
+    for (int f = 0; f < master.n_facets(); ++f) {
+      const double h = facet_size(mesh, master, f);
+      h_master += h / master.n_facets();
+      h_max = std::max(h_max, h);
+    }
   }
   radius_ = in.search_radius > 0.0 ? in.search_radius : h_max;
   eps_N_ = in.normal_penalty;
@@ -230,7 +335,15 @@ ContactSurfaces ContactInterface::surfaces() const {
   s.nodes_per_facet = nodes_per_facet_;
   s.node_facet_offsets = node_facet_offsets_;
   s.node_facets = node_facets_;
-  s.search = &search_;
+  s.master_cells = master_cells_;
+  s.nodes_per_cell = nodes_per_cell_;
+  s.cell_type = cell_type_;
+  s.slave_cell = slave_cell_;
+  s.slave_weights = slave_weights_;
+  s.slave_tangent = slave_tangent_;
+  s.normal_penalty = eps_N_;
+  s.tangential_penalty = eps_T_;
+  s.search = embedded_ ? nullptr : &search_;
   s.search_radius = radius_;
   return s;
 }
@@ -258,7 +371,7 @@ Status ContactInterface::evaluate(std::span<const double> u, std::span<const dou
   const ContactSurfaces surf = surfaces();
   pairing_changes = 0;
   if (update_pairing && (in.scheme->repairs() || !paired_once_)) {
-    search_.build(surf, radius_);
+    if (!embedded_) search_.build(surf, radius_);
     for (int p : owned_points_) {
       const int before = pairing_[static_cast<std::size_t>(p)].facet;
       in.scheme->pair(surf, p, pairing_[static_cast<std::size_t>(p)]);
@@ -279,8 +392,20 @@ Status ContactInterface::evaluate(std::span<const double> u, std::span<const dou
   for (int p : owned_points_) {
     const std::size_t pp = static_cast<std::size_t>(p);
     // External variables at the slave node: reference position, end-of-step time.
-    for (std::size_t k = 0; k < external_fields_.size(); ++k)
-      external_[k] = external_fields_[k]->at_node(slave_nodes_[pp], slave_X_[pp], time);
+    // (Embedded: at the soil point, with the soil cell's shape functions.)
+    for (std::size_t k = 0; k < external_fields_.size(); ++k) {
+      if (embedded_) {
+        const std::size_t npc = static_cast<std::size_t>(nodes_per_cell_);
+        const int* cell = master_cells_.data() + static_cast<std::size_t>(slave_cell_[pp]) * npc;
+        std::array<int, kMaxContactNodes> g{};
+        for (std::size_t a = 0; a < npc; ++a) g[a] = master_nodes_[static_cast<std::size_t>(cell[a])];
+        external_[k] = external_fields_[k]->in_element(std::span<const int>(g.data(), npc),
+                                                       std::span<const double>(slave_weights_.data() + pp * npc, npc),
+                                                       slave_X_[pp], time);
+      } else {
+        external_[k] = external_fields_[k]->at_node(slave_nodes_[pp], slave_X_[pp], time);
+      }
+    }
     ContactPointResult& res = results_[pp];
     res = ContactPointResult{};
     res.area = slave_area_[pp];
@@ -289,6 +414,7 @@ Status ContactInterface::evaluate(std::span<const double> u, std::span<const dou
     double* st_new = law_new_.data() + pp * law_state_size_;
     const double* st_old = law_old_.data() + pp * law_state_size_;
     current_nodes_[pp].clear();
+    kin_.n_tied = 0;
     if (!in.scheme->kinematics(surf, p, pairing_[pp], kin_)) {
       // Unpaired: the point is open; the law state is that of an open point.
       InterfacePointInput pin;
@@ -327,10 +453,13 @@ Status ContactInterface::evaluate(std::span<const double> u, std::span<const dou
     double dslip = 0.0;
     for (int a = 0; a < kin_.n_tangential; ++a) dslip += kin_.slip_increment[a] * kin_.slip_increment[a];
     res.slip = slip_old_[pp] + std::sqrt(dslip);
-    if (st == Status::inadmissible || r.status == ContactStatus::open) continue;
-    res.pressure = r.normal_pressure;
-    res.traction = r.tangential_traction;
-    for (int a = 0; a < kin_.n_tangential; ++a) res.traction_vector += r.tangential_traction[a] * kin_.tangent[static_cast<std::size_t>(a)];
+    const bool law_active = !(st == Status::inadmissible || r.status == ContactStatus::open);
+    if (!law_active && kin_.n_tied == 0) continue;
+    if (law_active) {
+      res.pressure = r.normal_pressure;
+      res.traction = r.tangential_traction;
+      for (int a = 0; a < kin_.n_tangential; ++a) res.traction_vector += r.tangential_traction[a] * kin_.tangent[static_cast<std::size_t>(a)];
+    }
 
     // lambda = (-p_N, t_T1, t_T2) and D = d lambda / d q (ContactScheme.h).
     const int nq = 1 + kin_.n_tangential;
@@ -354,9 +483,19 @@ Status ContactInterface::evaluate(std::span<const double> u, std::span<const dou
     Eigen::Map<Eigen::VectorXd> R(block_r_.data() + blk.offset, n);
     Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>> K(
         block_k_.data() + blk.k_offset, n, n);
-    R = A * (J.transpose() * lambda.head(nq));
-    K = A * (J.transpose() * D.topLeftCorner(nq, nq) * J);
-    for (int k = 0; k < nq; ++k) K += (A * lambda[k]) * kin_.hessian[static_cast<std::size_t>(k)].topLeftCorner(n, n);
+    R.setZero();
+    K.setZero();
+    if (law_active) {
+      R = A * (J.transpose() * lambda.head(nq));
+      K = A * (J.transpose() * D.topLeftCorner(nq, nq) * J);
+      for (int k = 0; k < nq; ++k) K += (A * lambda[k]) * kin_.hessian[static_cast<std::size_t>(k)].topLeftCorner(n, n);
+    }
+    if (kin_.n_tied > 0) {
+      // Tied components: a bilateral linear spring eps_N per unit area (ContactScheme.h).
+      const auto Jt = kin_.tied_jacobian.topLeftCorner(kin_.n_tied, n);
+      R += (A * eps_N_) * (Jt.transpose() * kin_.tied_gap.head(kin_.n_tied));
+      K += (A * eps_N_) * (Jt.transpose() * Jt);
+    }
     for (int a = 0; a < kin_.n_nodes; ++a) {
       const ContactNode& cn = kin_.nodes[static_cast<std::size_t>(a)];
       const int g = cn.side == ContactNode::slave ? slave_nodes_[static_cast<std::size_t>(cn.index)]

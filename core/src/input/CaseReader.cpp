@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "rhizo/contact/ContactInterface.h"
+#include "rhizo/fem/RootElement.h"
 #include "rhizo/input/MapReader.h"
 #include "rhizo/input/ParameterInput.h"
 #include "rhizo/mesh/Generators.h"
@@ -433,6 +434,199 @@ std::optional<int> component_index(const std::string& c) {
   return std::nullopt;
 }
 
+/// A root body's `root:` map (issue 5): polylines (or a Gmsh 1-D group)
+/// cut into 2-node elements through new mesh nodes, appended to the mesh.
+/// Vertices given twice (exactly the same coordinates) are one node, so
+/// polylines that share end points form a root system. Adds the node sets
+/// BODY (every root node), BODY_head (the first point of the first polyline),
+/// BODY_end (its last point) and BODY_tips (the free ends other than the head).
+std::optional<RootSpec> read_root(const std::string& file, const YAML::Node& node, const std::string& body,
+                                  Geometry geometry, Mesh& mesh, bool mesh_ok, Diagnostics& diag) {
+  MapReader r(file, node, "body '" + body + "' root", diag);
+  if (!r.valid()) return std::nullopt;
+  RootSpec root;
+  const std::size_t before = diag.size();
+  const int dim = mesh.dim;
+  root.radius = r.real("radius", std::nullopt, Range::greater_than(0.0), true).value_or(0.0);
+  root.young_modulus = r.real("young_modulus", std::nullopt, Range::greater_than(0.0), true).value_or(0.0);
+  const auto element = r.text("element", "truss", false, {"truss", "beam"});
+  root.element = element && *element == "beam" ? RootSpec::Element::beam : RootSpec::Element::truss;
+  const bool has_cps = r.has("cells_per_segment"), has_size = r.has("element_size");
+  const int cells_per_segment = r.integer("cells_per_segment", 1, Range::at_least(1.0)).value_or(1);
+  const double element_size = r.real("element_size", 0.0, Range::greater_than(0.0)).value_or(0.0);
+  if (has_cps && has_size) r.error_here("give at most one of 'cells_per_segment' and 'element_size'");
+  if (root.element == RootSpec::Element::beam && geometry != Geometry::plane_strain)
+    r.error(r.get("element"), "'element: beam' is implemented in 2-D plane strain only (a rotation-free beam); "
+                              "use 'element: truss' for axisymmetric or 3-D roots");
+  // The polylines: lists of points, or one Gmsh 1-D physical group.
+  std::vector<std::vector<Vec3>> polylines;
+  const bool has_poly = r.has("polylines"), has_line = r.has("line");
+  if (has_poly == has_line) {
+    r.error_here("give exactly one of 'polylines: [[[x, y], ...], ...]' or 'line: GMSH_1D_GROUP'");
+  } else if (has_line) {
+    const auto name = r.text("line", std::nullopt, true);
+    if (name && mesh_ok) {
+      const auto it = mesh.lines.find(*name);
+      if (it == mesh.lines.end()) {
+        std::vector<std::string> names;
+        for (const auto& [n, chain] : mesh.lines) names.push_back(n);
+        r.error(r.get("line"), "unknown 1-D physical group '" + *name + "'" + did_you_mean(*name, names) +
+                                   "; the mesh has: " + MapReader::join(names));
+      } else {
+        std::vector<Vec3> pts;
+        for (int n : it->second) pts.push_back(mesh.nodes[static_cast<std::size_t>(n)]);
+        polylines.push_back(std::move(pts));
+      }
+    }
+  } else {
+    const YAML::Node pl = r.get("polylines");
+    bool shape_ok = pl.IsSequence() && pl.size() > 0;
+    for (std::size_t i = 0; shape_ok && i < pl.size(); ++i) {
+      std::vector<Vec3> pts;
+      shape_ok = pl[i].IsSequence() && pl[i].size() >= 2;
+      for (std::size_t k = 0; shape_ok && k < pl[i].size(); ++k) {
+        const YAML::Node& pt = pl[i][k];
+        Vec3 X = Vec3::Zero();
+        shape_ok = pt.IsSequence() && static_cast<int>(pt.size()) == dim;
+        for (int c = 0; shape_ok && c < dim; ++c) shape_ok = MapReader::to_double(pt[static_cast<std::size_t>(c)], X[c]);
+        if (shape_ok) pts.push_back(X);
+      }
+      polylines.push_back(std::move(pts));
+    }
+    if (!shape_ok)
+      r.error(pl, "'polylines' must be a list of polylines, each a list of at least two points [x, y" +
+                      std::string(dim == 3 ? ", z" : "") + "]");
+  }
+  // Clamped ends (beam): points at which the root is built in.
+  std::vector<Vec3> clamps;
+  if (YAML::Node cl = r.get("clamped")) {
+    bool ok = cl.IsSequence();
+    for (std::size_t k = 0; ok && k < cl.size(); ++k) {
+      Vec3 X = Vec3::Zero();
+      ok = cl[k].IsSequence() && static_cast<int>(cl[k].size()) == dim;
+      for (int c = 0; ok && c < dim; ++c) ok = MapReader::to_double(cl[k][static_cast<std::size_t>(c)], X[c]);
+      if (ok) clamps.push_back(X);
+    }
+    if (!ok) r.error(cl, "'clamped' must be a list of points [x, y] at root ends");
+    else if (root.element != RootSpec::Element::beam) r.error(cl, "'clamped' applies to 'element: beam' only");
+  }
+  r.finish();
+  if (diag.size() != before || !mesh_ok) return std::nullopt;
+
+  // Nodes and elements.
+  std::map<std::array<double, 3>, int> vertex_node;
+  std::vector<std::vector<int>> node_segments;  // per root node (local), its segments
+  std::map<int, int> local_of;
+  const auto node_at = [&](const Vec3& X, bool vertex) {
+    if (vertex) {
+      const std::array<double, 3> key{X[0], X[1], X[2]};
+      if (const auto it = vertex_node.find(key); it != vertex_node.end()) return it->second;
+    }
+    const int id = mesh.n_nodes();
+    mesh.nodes.push_back(X);
+    root.nodes.push_back(id);
+    local_of[id] = static_cast<int>(node_segments.size());
+    node_segments.emplace_back();
+    if (vertex) vertex_node[{X[0], X[1], X[2]}] = id;
+    return id;
+  };
+  const auto other = [&](int seg, int n) { return root.segments[static_cast<std::size_t>(seg)][0] == n ? root.segments[static_cast<std::size_t>(seg)][1] : root.segments[static_cast<std::size_t>(seg)][0]; };
+  const bool beam = root.element == RootSpec::Element::beam;
+  const auto add_hinge = [&](int a, int b, int c) {
+    RootSpec::Hinge h;
+    h.a = a;
+    h.b = b;
+    h.c = c;
+    const Vec3 A = mesh.nodes[static_cast<std::size_t>(b)] - mesh.nodes[static_cast<std::size_t>(a)];
+    const Vec3 B = mesh.nodes[static_cast<std::size_t>(c)] - mesh.nodes[static_cast<std::size_t>(b)];
+    h.length = 0.5 * (A.norm() + B.norm());
+    h.reference_angle = turning_angle(A, B);
+    root.hinges.push_back(h);
+  };
+  int head = -1, end = -1;
+  for (std::size_t i = 0; i < polylines.size(); ++i) {
+    const auto& pts = polylines[i];
+    int prev = node_at(pts[0], true);
+    if (i == 0) head = prev;
+    for (std::size_t k = 1; k < pts.size(); ++k) {
+      const Vec3 d = pts[k] - pts[k - 1];
+      if (!(d.norm() > 0.0)) {
+        std::ostringstream os;
+        os << "polyline " << i + 1 << ": points " << k << " and " << k + 1 << " coincide";
+        r.error(r.get("polylines") ? r.get("polylines") : node, os.str());
+        return std::nullopt;
+      }
+      const int n_cells = has_size ? std::max(1, static_cast<int>(std::ceil(d.norm() / element_size - 1e-9)))
+                                   : cells_per_segment;
+      for (int c = 1; c <= n_cells; ++c) {
+        const int next = c == n_cells ? node_at(pts[k], true) : node_at(pts[k - 1] + (static_cast<double>(c) / n_cells) * d, false);
+        const int seg = static_cast<int>(root.segments.size());
+        root.segments.push_back({prev, next});
+        for (int n : {prev, next}) {
+          auto& segs = node_segments[static_cast<std::size_t>(local_of[n])];
+          // Bending continuity: within the polyline, with the previous
+          // element; at a junction with another polyline, with that
+          // polyline's first element there.
+          if (beam && !segs.empty()) {
+            const bool first_of_polyline = k == 1 && c == 1;
+            const int s0 = n == prev && !first_of_polyline ? seg - 1 : segs.front();
+            add_hinge(other(s0, n), n, other(seg, n));
+          }
+          segs.push_back(seg);
+        }
+        prev = next;
+      }
+    }
+    if (i == 0) end = prev;
+  }
+  // Clamps: the nearest root end to each point.
+  for (std::size_t k = 0; k < clamps.size(); ++k) {
+    int best = -1;
+    double dist = INFINITY;
+    for (int n : root.nodes) {
+      const double dn = (mesh.nodes[static_cast<std::size_t>(n)] - clamps[k]).norm();
+      if (dn < dist) dist = dn, best = n;
+    }
+    const auto& segs = node_segments[static_cast<std::size_t>(local_of[best])];
+    if (segs.size() != 1) {
+      r.error(r.get("clamped")[k], "clamped point " + std::to_string(k + 1) + " is not at a root end");
+      return std::nullopt;
+    }
+    const int c = other(segs[0], best);
+    RootSpec::Hinge h;
+    h.b = best;
+    h.c = c;
+    h.clamp = mesh.nodes[static_cast<std::size_t>(c)] - mesh.nodes[static_cast<std::size_t>(best)];
+    h.length = 0.5 * h.clamp.norm();
+    h.reference_angle = 0.0;
+    root.hinges.push_back(h);
+  }
+  // Axisymmetry: a root is a line on the axis (a ring or cone is not a root).
+  if (geometry == Geometry::axisymmetric)
+    for (int n : root.nodes)
+      if (std::abs(mesh.nodes[static_cast<std::size_t>(n)][0]) > 1e-12) {
+        r.error(r.get(has_line ? "line" : "polylines"),
+                "in an axisymmetric problem a root must lie on the axis (x = 0); use geometry: solid for other roots");
+        return std::nullopt;
+      }
+  // Node sets.
+  std::vector<int> all = root.nodes, tips;
+  std::sort(all.begin(), all.end());
+  for (int n : all)
+    if (n != head && node_segments[static_cast<std::size_t>(local_of[n])].size() == 1) tips.push_back(n);
+  const std::pair<std::string, std::vector<int>> sets[] = {
+      {body, all}, {body + "_head", {head}}, {body + "_end", {end}}, {body + "_tips", tips}};
+  for (const auto& [name, nodes] : sets) {
+    if (mesh.node_sets.count(name) || mesh.side_sets.count(name)) {
+      r.error_here("the mesh already has a boundary named '" + name + "' (the root's node sets are " + body + ", " +
+                   body + "_head, " + body + "_end, " + body + "_tips)");
+      return std::nullopt;
+    }
+    if (!nodes.empty()) mesh.node_sets[name] = nodes;
+  }
+  return root;
+}
+
 }  // namespace
 
 static Model read_case_impl(const std::string& path, const CaseOptions& options, Diagnostics& diag);
@@ -540,7 +734,7 @@ static Model read_case_impl(const std::string& path, const CaseOptions& options,
   const bool mesh_ok = read_mesh(file, top.get("mesh"), model.geometry, model.mesh, diag);
   const YAML::Node mesh_node = top.get("mesh");
   const std::vector<std::string> block_names = model.mesh.block_names();
-  const std::vector<std::string> boundary_names = model.mesh.boundary_names();
+  std::vector<std::string> boundary_names = model.mesh.boundary_names();
 
   // 5b. fields: external scalar fields by name (design §3), read before the
   // bodies and interfaces whose plugins name them as external variables.
@@ -585,6 +779,18 @@ static Model read_case_impl(const std::string& path, const CaseOptions& options,
         body_names.push_back(body.name);
         MapReader r(file, it->second, "body '" + body.name + "'", diag);
         if (!r.valid()) continue;
+        // A root of 1-D elements (issue 5): its own keys, no blocks, no material plugin.
+        if (YAML::Node rn = r.get("root")) {
+          for (const char* k : {"elements", "material", "formulation", "initial_stress"})
+            if (r.has(k))
+              r.error(r.get(k), std::string("a root body (root:) takes no '") + k +
+                                    "' (its elements and Young's modulus are in 'root:')");
+          body.root = read_root(file, rn, body.name, model.geometry, model.mesh, mesh_ok, diag);
+          r.finish();
+          if (!body.root) body.root = RootSpec{};  // keep it a root body; the input error is reported
+          model.bodies.push_back(std::move(body));
+          continue;
+        }
         // Elements: one block name or a list of them.
         YAML::Node el = r.get("elements");
         if (!el) {
@@ -693,6 +899,8 @@ static Model read_case_impl(const std::string& path, const CaseOptions& options,
     }
   }
 
+  boundary_names = model.mesh.boundary_names();  // with the root bodies' node sets
+
   // 7. interfaces: a scheme plugin and a law plugin per interface (design §5).
   if (YAML::Node ifs = top.get("interfaces")) {
     if (!ifs.IsMap()) {
@@ -768,8 +976,43 @@ static Model read_case_impl(const std::string& path, const CaseOptions& options,
         };
         in.slave = slave.value_or("");
         in.master = master.value_or("");
-        in.slave_body = surface_body(slave, "slave");
-        in.master_body = surface_body(master, "master");
+        // Embedded interface (line_element): the slave is a root body, the
+        // master an element block of a solid body that contains it.
+        int root_body = -1;
+        for (int b = 0; slave && b < static_cast<int>(model.bodies.size()); ++b)
+          if (model.bodies[b].is_root() && model.bodies[b].name == *slave) root_body = b;
+        const bool embeds = in.scheme && in.scheme->embeds();
+        if (root_body >= 0) {
+          in.embedded = true;
+          in.slave_body = root_body;
+          if (in.scheme && !embeds)
+            sr.error(sr.get("type"), "contact scheme '" + in.scheme_name + "' pairs side sets, but slave '" + *slave +
+                                         "' is a root body of 1-D elements: use a scheme for embedded roots "
+                                         "(type: line_element)");
+          if (master && mesh_ok) {
+            const auto bi = std::find(block_names.begin(), block_names.end(), *master);
+            if (bi == block_names.end()) {
+              sr.error(sr.get("master"), "unknown master block '" + *master + "'" + did_you_mean(*master, block_names) +
+                                             " (for a root body as slave, the master is the element block of the "
+                                             "soil that contains it); the mesh has: " + MapReader::join(block_names));
+            } else {
+              in.master_block = static_cast<int>(bi - block_names.begin());
+              for (int b = 0; b < static_cast<int>(model.bodies.size()); ++b)
+                for (int blk : model.bodies[b].blocks)
+                  if (blk == in.master_block) in.master_body = b;
+              if (in.master_body < 0)
+                sr.error(sr.get("master"), "master block '" + *master + "' belongs to no body");
+            }
+          }
+          if (!model.bodies[root_body].root || model.bodies[root_body].root->nodes.empty()) in.slave_body = -1;
+        } else {
+          in.slave_body = surface_body(slave, "slave");
+          in.master_body = surface_body(master, "master");
+          if (embeds && in.slave_body >= 0)
+            sr.error(sr.get("slave"), "contact scheme '" + in.scheme_name +
+                                          "' needs slave: a root body of 1-D elements (root:) and master: the "
+                                          "element block that contains it; '" + *slave + "' is a side set");
+        }
         if (in.slave_body >= 0 && in.slave_body == in.master_body)
           sr.error(sr.get("master"), "slave '" + in.slave + "' and master '" + in.master + "' are both on body '" +
                                          model.bodies[in.slave_body].name +

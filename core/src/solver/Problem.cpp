@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 
+#include "rhizo/fem/RootElement.h"
 #include "rhizo/fem/Shape.h"
 #include "rhizo/fem/SolidElement.h"
 #include "rhizo/fem/SurfaceLoad.h"
@@ -71,6 +72,33 @@ Problem::Problem(const Model& model, const Communicator& comm) : model_(model), 
     }
   }
 
+  // 1b. Root elements (1-D trusses and bending hinges of root bodies): each
+  // is assembled by the owner of its first node.
+  for (int b = 0; b < static_cast<int>(model_.bodies.size()); ++b) {
+    const Body& body = model_.bodies[b];
+    if (!body.is_root()) continue;
+    const RootSpec& root = *body.root;
+    const auto add = [&](const int* nodes, int n, RootElementRef ref) {
+      for (int a = 0; a < n; ++a)
+        for (int i = 0; i < d; ++i) element_free_[static_cast<std::size_t>(nodes[a]) * d + i] = 0;
+      if (partition_.node_owner[nodes[0]] != comm_.rank()) return;
+      std::vector<long long> dofs(static_cast<std::size_t>(n) * d);
+      for (int a = 0; a < n; ++a)
+        for (int i = 0; i < d; ++i) dofs[a * d + i] = static_cast<long long>(nodes[a]) * d + i;
+      element_dofs.push_back(std::move(dofs));
+      root_elements_.push_back(ref);
+      max_dofs = std::max(max_dofs, n * d);
+    };
+    for (int k = 0; k < static_cast<int>(root.segments.size()); ++k)
+      add(root.segments[k].data(), 2, RootElementRef{b, k, false});
+    for (int k = 0; k < static_cast<int>(root.hinges.size()); ++k) {
+      const RootSpec::Hinge& h = root.hinges[k];
+      const int nodes[3] = {h.a, h.b, h.c};
+      if (h.a < 0) add(nodes + 1, 2, RootElementRef{b, k, true});
+      else add(nodes, 3, RootElementRef{b, k, true});
+    }
+  }
+
   // 2. Surface loads: a facet is assembled by the owner of its first node.
   auto add_facets = [&](int kind, int index, int side_set) {
     const SideSet& ss = mesh.side_sets.at(model_.side_set_names[side_set]);
@@ -107,7 +135,8 @@ Problem::Problem(const Model& model, const Communicator& comm) : model_(model), 
   // 5. External fields of the materials (the reader checked that they exist).
   std::size_t max_external = 0;
   for (const Body& body : model_.bodies) {
-    body_fields_.push_back(model_.resolve_fields(body.material->external_variables()));
+    body_fields_.push_back(body.material ? model_.resolve_fields(body.material->external_variables())
+                                         : std::vector<std::shared_ptr<const ScalarField>>{});
     max_external = std::max(max_external, body_fields_.back().size());
   }
   external_.resize(max_external * static_cast<std::size_t>(kMaxQp));
@@ -269,6 +298,27 @@ Status Problem::assemble(int step, double time, double dt) {
       if (st == Status::inadmissible) continue;
       system_->add(std::span<const long long>(dofs_.data(), nd), std::span<const double>(Ke_.data(), nd * nd),
                    std::span<const double>(Re_.data(), nd));
+    }
+  }
+
+  // Root elements (fem/RootElement.h): trusses and, for beams, bending hinges.
+  for (const RootElementRef& re : root_elements_) {
+    const RootSpec& root = *model_.bodies[static_cast<std::size_t>(re.body)].root;
+    if (!re.hinge) {
+      const auto& seg = root.segments[static_cast<std::size_t>(re.index)];
+      gather(seg.data(), 2, X.data());
+      truss_element(X.data(), ue_.data(), d, root.young_modulus * root.area(), Ke_.data(), Re_.data());
+      system_->add(std::span<const long long>(dofs_.data(), 2 * d), std::span<const double>(Ke_.data(), 4 * d * d),
+                   std::span<const double>(Re_.data(), 2 * d));
+    } else {
+      const RootSpec::Hinge& h = root.hinges[static_cast<std::size_t>(re.index)];
+      const int nodes[3] = {h.a, h.b, h.c};
+      const int n = h.a < 0 ? 2 : 3;
+      gather(h.a < 0 ? nodes + 1 : nodes, n, X.data());
+      bending_hinge_2d(X.data(), ue_.data(), n, h.a < 0 ? h.clamp : Vec3::Zero(),
+                       root.young_modulus * root.second_moment(), h.length, h.reference_angle, Ke_.data(), Re_.data());
+      system_->add(std::span<const long long>(dofs_.data(), n * d), std::span<const double>(Ke_.data(), n * n * d * d),
+                   std::span<const double>(Re_.data(), n * d));
     }
   }
 

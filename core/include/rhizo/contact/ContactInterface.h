@@ -106,6 +106,19 @@ private:
   std::vector<int> master_facets_;
   int nodes_per_facet_ = 2;
   std::vector<int> node_facet_offsets_, node_facets_;
+  // Embedded interfaces (line_element): the master cells (local node
+  // indices), the cell of each slave node and the shape functions there
+  // (fixed for the run), and the root's reference tangent at each node.
+  bool embedded_ = false;
+  std::vector<int> master_cells_;
+  int nodes_per_cell_ = 0;
+  MasterCellType cell_type_ = MasterCellType::none;
+  std::vector<int> slave_cell_;
+  std::vector<double> slave_weights_;
+  std::vector<Vec3> slave_tangent_;
+  double h_slave_ = 0.0, h_master_ = 0.0;  ///< mean reference element sizes (embedded)
+  /// Root nodes, tributary areas and tangents; soil cells; embedding.
+  void build_embedded_topology();
   std::vector<char> owned_;
   std::vector<int> owned_points_;
   // Configuration.

@@ -57,6 +57,31 @@ struct InitialStress {
   }
 };
 
+/// A root body made of 1-D elements (issue 5): a chain (or tree) of 2-node
+/// elements through nodes appended to the mesh, with the cross-section of a
+/// circle of radius R (A = pi R^2, I = pi R^4 / 4) and Young's modulus E.
+///   truss: axial only (fem/RootElement.h);
+///   beam:  truss + rotation-free bending hinges at the nodes (2-D).
+struct RootSpec {
+  enum class Element { truss, beam };
+  Element element = Element::truss;
+  double radius = 0.0;         ///< [m]
+  double young_modulus = 0.0;  ///< [Pa]
+  std::vector<int> nodes;      ///< mesh node ids of the root, in creation order
+  std::vector<std::array<int, 2>> segments;  ///< mesh node ids of each element
+  /// A bending hinge (beam only) at node b between the segments a-b and b-c;
+  /// a = -1 for a clamped end, whose fixed reference direction is `clamp`.
+  struct Hinge {
+    int a = -1, b = -1, c = -1;
+    Vec3 clamp = Vec3::Zero();
+    double length = 0.0;        ///< reference length the hinge's curvature is averaged over [m]
+    double reference_angle = 0.0;  ///< turning angle in the reference configuration [rad]
+  };
+  std::vector<Hinge> hinges;
+  double area() const { return 3.14159265358979323846 * radius * radius; }
+  double second_moment() const { return 0.25 * 3.14159265358979323846 * radius * radius * radius * radius; }
+};
+
 struct Body {
   std::string name;
   std::vector<int> blocks;  ///< indices into Mesh::blocks
@@ -65,6 +90,10 @@ struct Body {
   bool fbar = true;         ///< F-bar (de Souza Neto et al. 1996) for quad4/hex8
   double density = 0.0;     ///< [kg/m3]
   InitialStress initial_stress;
+  /// Set for a root body of 1-D elements (`root:`); it then has no blocks
+  /// and no material plugin.
+  std::optional<RootSpec> root;
+  bool is_root() const { return root.has_value(); }
 };
 
 /// A contact interface (design §5, issue 4): a slave side set of one body
@@ -75,8 +104,13 @@ struct InterfaceSpec {
   std::string scheme_name, law_name;
   std::shared_ptr<const ContactScheme> scheme;
   std::shared_ptr<const InterfaceLaw> law;
-  std::string slave, master;  ///< side-set names
+  std::string slave, master;  ///< side-set names (embedded: the root body and the soil block)
   int slave_body = -1, master_body = -1;
+  /// Embedded interface (line_element): the slave side is the root body
+  /// `slave` (its nodes), the master side the element block `master_block`
+  /// (index into Mesh::blocks) that contains them.
+  bool embedded = false;
+  int master_block = -1;
   /// Penalties [Pa/m]; 0 means `auto`: eps = penalty_factor * modulus / h,
   /// with the P-wave modulus (normal) or shear modulus (tangential) of the
   /// adjacent bodies at the initial state and h their surface facet size,

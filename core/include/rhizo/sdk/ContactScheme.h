@@ -37,6 +37,10 @@ enum class Geometry { plane_strain, axisymmetric, solid };
 
 class ContactSearch;
 
+/// The cell type of a master side given as cells (an embedded interface,
+/// line_element): the host's linear solid cells, Gmsh node order.
+enum class MasterCellType : int { none = 0, tri3, quad4, tet4, hex8 };
+
 /// The two sides of one interface in the current configuration, as the host
 /// sees them. Built by the host; valid for one pair()/kinematics() sweep.
 struct ContactSurfaces {
@@ -60,12 +64,34 @@ struct ContactSurfaces {
   /// node_facets[node_facet_offsets[m] .. node_facet_offsets[m + 1]).
   std::span<const int> node_facet_offsets;
   std::span<const int> node_facets;
+  /// Master cells, for embedded interfaces (the slave side is a root: a chain
+  /// of 1-D elements inside the master body; design §5 `line_element`).
+  /// Empty for facet interfaces. Cells are lists of nodes_per_cell indices
+  /// into master_x. The host locates every slave node in the reference
+  /// configuration: slave_cell[k] is the cell that contains it (-1: none),
+  /// and slave_weights[k * nodes_per_cell + a] the shape function N_a of that
+  /// cell at the node's natural coordinates, fixed for the run, so the soil
+  /// point at the node is sum_a N_a x_a.
+  std::span<const int> master_cells;
+  int nodes_per_cell = 0;
+  MasterCellType cell_type = MasterCellType::none;
+  std::span<const int> slave_cell;
+  std::span<const double> slave_weights;
+  /// Reference unit tangent of the root at each slave node (embedded
+  /// interfaces; empty otherwise). slave_area is then the root perimeter
+  /// 2 pi R times the node's tributary length.
+  std::span<const Vec3> slave_tangent;
+  /// The interface's penalties [Pa/m] (0 in the input-time check()), for
+  /// schemes that prescribe a pressure through the gap (line_element).
+  double normal_penalty = 0.0;
+  double tangential_penalty = 0.0;
   /// Spatial index of the master facets in the current configuration.
   const ContactSearch* search = nullptr;
   /// Largest distance at which a slave node is paired [m]; beyond it the
   /// point is open whatever its projection.
   double search_radius = 0.0;
 
+  int n_cells() const { return nodes_per_cell ? static_cast<int>(master_cells.size()) / nodes_per_cell : 0; }
   int n_slave() const { return static_cast<int>(slave_x.size()); }
   int n_master() const { return static_cast<int>(master_x.size()); }
   int n_facets() const { return nodes_per_facet ? static_cast<int>(master_facets.size()) / nodes_per_facet : 0; }
@@ -114,6 +140,15 @@ struct ContactKinematics {
   Eigen::Matrix<double, 3, kMaxContactDofs> jacobian = Eigen::Matrix<double, 3, kMaxContactDofs>::Zero();
   /// d^2 q_k / du^2, k = 0 (g_N), 1, 2 (dg_T); leading blocks used.
   std::array<Eigen::Matrix<double, kMaxContactDofs, kMaxContactDofs>, 3> hessian{};
+  /// Tied components (embedded interfaces): n_tied relative displacements
+  /// g_tie that the host holds at zero with a bilateral penalty spring of
+  /// stiffness normal_penalty, outside the law:
+  ///   r += A eps_N J_tie^T g_tie,   K += A eps_N J_tie^T J_tie.
+  /// They must be linear in the displacements (no Hessian). The host sets
+  /// n_tied = 0 before each kinematics() call.
+  int n_tied = 0;
+  Vec3 tied_gap = Vec3::Zero();
+  Eigen::Matrix<double, 3, kMaxContactDofs> tied_jacobian = Eigen::Matrix<double, 3, kMaxContactDofs>::Zero();
 };
 
 class ContactScheme {
@@ -141,6 +176,10 @@ public:
     (void)surfaces;
     return {};
   }
+  /// True if the scheme discretises an embedded interface: the slave side a
+  /// root of 1-D elements (its nodes), the master side the cells of the body
+  /// that contains it (ContactSurfaces::master_cells). False: two side sets.
+  virtual bool embeds() const { return false; }
 };
 
 /// Spatial index over the master facets of one interface (bins over their

@@ -41,6 +41,14 @@ struct FacetLoad {
   std::vector<int> facets;  ///< facet ids of the side set assembled by this rank
 };
 
+/// A root element this rank assembles: segment `index` (a truss) or hinge
+/// `index` (bending) of the root of body `body` (Model::bodies, RootSpec).
+struct RootElementRef {
+  int body = -1;
+  int index = -1;
+  bool hinge = false;
+};
+
 class Problem {
 public:
   Problem(const Model& model, const Communicator& comm);
@@ -120,6 +128,7 @@ private:
   std::vector<double> u_, u_old_;
   std::vector<BlockStore> stores_;
   std::vector<FacetLoad> facet_loads_;
+  std::vector<RootElementRef> root_elements_;
   std::vector<long long> owned_dofs_;
   std::vector<char> element_free_;     ///< DOFs touched by no element (always fixed)
   std::vector<long long> fixed_owned_;  ///< constrained owned DOFs of the current step

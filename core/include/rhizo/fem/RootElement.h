@@ -1,0 +1,46 @@
+// Root elements (issue 5): the 1-D elements of a root body, on displacement
+// DOFs only.
+//
+// Truss (total Lagrangian, geometrically nonlinear; Bonet & Wood 2008 §3.4;
+// Crisfield 1991 §3.3): a bar of reference length L, current length l,
+//   Green-Lagrange strain  E = (l^2 - L^2) / (2 L^2),   S = E_Y E (St Venant-Kirchhoff)
+//   internal force         f_2 = -f_1 = A S d / L,       d = x_2 - x_1
+//   tangent                K = (A E_Y / L^3) d d^T [1 -1; -1 1] + (A S / L) I [1 -1; -1 1]
+// The axial force is N = A S l / L (first Piola-Kirchhoff times A).
+//
+// Bending hinge (rotation-free Euler-Bernoulli beam in 2-D; the discrete
+// elastic rod of Bergou et al. 2008, ACM TOG 27(3):63, restricted to the
+// plane, cf. the rotation-free beams of Onate & Zarate 2000): at node b
+// between the segments a = x_b - x_a and b = x_c - x_b,
+//   turning angle  theta = atan2(a x b, a . b)   (exact for any rotation)
+//   energy         W = E I (theta - theta_0)^2 / (2 l),   l = (|A| + |B|) / 2 (reference)
+// so the curvature theta / l is lumped at the node. A clamped end is a hinge
+// whose first segment is a fixed direction (the reference tangent): with
+// l = |B| / 2 this is the central-difference clamp (a mirrored ghost node),
+// and the scheme is second-order in the element length. The gradient of
+// theta is (g_a, -g_a - g_b, g_b) over (x_a, x_b, x_c), g_v = (-v_y, v_x) / |v|^2,
+// and its Hessian follows from dg_v/dv = R / |v|^2 - 2 R v v^T / |v|^4.
+// Residual convention: R = f_int (the caller adds f_ext).
+#pragma once
+
+#include "rhizo/sdk/Tensor.h"
+
+namespace rhizo {
+
+/// A 2-node truss in `dim` dimensions: X (2 reference positions), u (2 * dim
+/// displacements, node-major). Writes K (2 dim x 2 dim, row-major) and R
+/// (2 dim). Returns the axial force N [N] (tension positive).
+double truss_element(const Vec3* X, const double* u, int dim, double EA, double* K, double* R);
+
+/// A 2-D bending hinge over 3 nodes (x_a, x_b, x_c), or 2 nodes (x_b, x_c)
+/// when `clamp` is nonzero (a clamped end: segment a is the fixed vector
+/// `clamp`). X, u: reference positions and displacements (2 per node) of the
+/// nodes; EI [N m2]; `length` and `theta0` from the reference configuration.
+/// Writes K (nd x nd) and R (nd), nd = 2 * n_nodes. Returns theta - theta0.
+double bending_hinge_2d(const Vec3* X, const double* u, int n_nodes, const Vec3& clamp, double EI, double length,
+                        double theta0, double* K, double* R);
+
+/// Turning angle atan2(a x b, a . b) between two 2-D vectors (z ignored).
+double turning_angle(const Vec3& a, const Vec3& b);
+
+}  // namespace rhizo

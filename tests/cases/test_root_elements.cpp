@@ -1,0 +1,96 @@
+// Root bodies of 1-D elements and the line_element scheme (issue 5).
+//
+// 1. Pull-out of an axial truss root from a rigid soil (cases/pullout_line_element,
+//    axisymmetric; the same with plane strain and a 3-D hex8 box) against the
+//    shear-lag closed form (Cox 1952, Br. J. Appl. Phys. 3:72; interface-spring
+//    form of fibre pull-out, Gao, Mai & Cotterell 1988, ZAMP 39:550):
+//      beta^2 = 2 pi r k / (E A),  head stiffness K = E A beta tanh(beta L),
+//      peak  P = 2 pi r L (c + mu p_0)  (every point slipping at the confining pressure p_0).
+//    K within 5 %, P within 1 %.
+// 2. A cantilevered root beam (rotation-free, tests/cases/inputs/root_cantilever.yaml)
+//    against Euler-Bernoulli theory, tip load P = 3 E I delta / L^3, within 1 %;
+//    and at large deflection against the elastica of a cantilever under a
+//    vertical tip load (Mattiasson 1981, IJNME 17:145, table 1): at
+//    P L^2 / (E I) = 1 the tip deflects by w/L = 0.30172 and moves in by
+//    u/L = 0.05643. Prescribing w gives P and u, each within 1 %.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "CaseRunner.h"
+
+namespace rhizo::testing {
+namespace {
+
+enum PullColumn { pull_force, head_uy, interface_force, n_contact, n_stick, n_slip };
+
+struct PullVariant {
+  const char* name;
+  const char* file;
+  std::vector<std::string> overrides;
+};
+
+void PrintTo(const PullVariant& v, std::ostream* os) { *os << v.name; }
+
+class LineElementShearLag : public ::testing::TestWithParam<PullVariant> {};
+
+TEST_P(LineElementShearLag, ElasticStiffnessAndPeakForce) {
+  const PullVariant& v = GetParam();
+  const CaseResult r = run_case(v.file, v.overrides, std::string(RHIZO_CASE_OUT) + "/line_element_" + v.name);
+  ASSERT_EQ(r.report.status, RunStatus::completed) << r.report.message;
+  const double radius = 1.0e-3, L = 0.03, E = 5.0e7, k = 1.0e8, c = 1.0e4, mu = 0.45, p0 = 1.0e4;
+  const double A = std::numbers::pi * radius * radius;
+  const double beta = std::sqrt(2.0 * std::numbers::pi * radius * k / (E * A));
+  const double K = E * A * beta * std::tanh(beta * L);
+  const auto& first = r.history.front();
+  ASSERT_EQ(first[n_stick], first[n_contact]);
+  ASSERT_EQ(first[n_contact], 61.0) << "one contact point per root node";
+  EXPECT_NEAR(first[pull_force] / first[head_uy], K, 0.05 * K) << "beta L = " << beta * L;
+  std::size_t peak = 0;
+  for (std::size_t i = 0; i < r.history.size(); ++i)
+    if (r.history[i][pull_force] > r.history[peak][pull_force]) peak = i;
+  const auto& at = r.history[peak];
+  ASSERT_EQ(at[n_slip], at[n_contact]) << "the peak must be the fully slipping state";
+  const double P = 2.0 * std::numbers::pi * radius * L * (c + mu * p0);
+  EXPECT_NEAR(at[pull_force], P, 0.01 * P);
+  EXPECT_NEAR(at[interface_force], at[pull_force], 1e-6 * P) << "the interface carries the whole pull";
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Geometries, LineElementShearLag,
+    ::testing::Values(PullVariant{"axisymmetric", RHIZO_CASES_DIR "/pullout_line_element/pullout.yaml", {}},
+                      PullVariant{"plane_strain", RHIZO_CASES_DIR "/pullout_line_element/pullout.yaml",
+                                  {"problem.geometry=plane_strain"}},
+                      PullVariant{"solid_hex8", RHIZO_CASE_INPUTS "/pullout_line_element_3d.yaml", {}}),
+    [](const ::testing::TestParamInfo<PullVariant>& info) { return std::string(info.param.name); });
+
+enum BeamColumn { tip_force, tip_uy, tip_ux };
+
+constexpr double kE = 5.0e7, kR = 1.0e-3, kL = 0.1;
+const double kEI = kE * 0.25 * std::numbers::pi * kR * kR * kR * kR;
+
+TEST(RootBeam, CantileverTipLoadMatchesEulerBernoulli) {
+  const CaseResult r = run_case(RHIZO_CASE_INPUTS "/root_cantilever.yaml", {},
+                                std::string(RHIZO_CASE_OUT) + "/root_cantilever_small");
+  ASSERT_EQ(r.report.status, RunStatus::completed) << r.report.message;
+  const auto& last = r.history.back();
+  const double P = 3.0 * kEI * last[tip_uy] / (kL * kL * kL);
+  EXPECT_NEAR(last[tip_force], P, 0.01 * P);
+}
+
+TEST(RootBeam, LargeDeflectionMatchesElastica) {
+  const double w = 0.30172 * kL;  // Mattiasson 1981 at P L^2 / (E I) = 1
+  const CaseResult r = run_case(RHIZO_CASE_INPUTS "/root_cantilever.yaml",
+                                {"boundary_conditions.2.displacement.y=" + std::to_string(w) + " * t", "steps.0.dt=0.05",
+                                 "steps.0.dt_max=0.05"},
+                                std::string(RHIZO_CASE_OUT) + "/root_cantilever_large");
+  ASSERT_EQ(r.report.status, RunStatus::completed) << r.report.message;
+  const auto& last = r.history.back();
+  const double P = kEI / (kL * kL);
+  EXPECT_NEAR(last[tip_force], P, 0.01 * P);
+  EXPECT_NEAR(last[tip_ux], -0.05643 * kL, 0.01 * 0.05643 * kL);
+}
+
+}  // namespace
+}  // namespace rhizo::testing
