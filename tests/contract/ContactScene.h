@@ -20,6 +20,16 @@ struct ContactScene {
   std::vector<Vec3> master_x, master_x_old;
   std::vector<int> facets;
   double search_radius = 0.5;
+  // Embedded interfaces (schemes with embeds(), line_element): master cells,
+  // the cell of each slave node with its shape-function weights, the root
+  // tangent at each slave node, and the normal penalty.
+  std::vector<int> cells;
+  int nodes_per_cell = 0;
+  MasterCellType cell_type = MasterCellType::none;
+  std::vector<int> slave_cell;
+  std::vector<double> slave_weights;
+  std::vector<Vec3> slave_tangent;
+  double normal_penalty = 0.0;
 
   /// Adds a slave node at x (also its start-of-step position) and returns its index.
   int add_slave(const Vec3& x, double area = 0.1) {
@@ -70,6 +80,13 @@ struct ContactScene {
     s.nodes_per_facet = nodes_per_facet;
     s.node_facet_offsets = offsets_;
     s.node_facets = node_facets_;
+    s.master_cells = cells;
+    s.nodes_per_cell = nodes_per_cell;
+    s.cell_type = cell_type;
+    s.slave_cell = slave_cell;
+    s.slave_weights = slave_weights;
+    s.slave_tangent = slave_tangent;
+    s.normal_penalty = normal_penalty;
     s.search = &search_;
     s.search_radius = search_radius;
     return s;

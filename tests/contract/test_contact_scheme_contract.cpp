@@ -207,6 +207,7 @@ protected:
   /// configuration has no paired node at all.
   template <class Check>
   void for_each_point(Check check) {
+    if (scheme_->embeds()) GTEST_SKIP() << "a surface-contact check; embedded schemes: EmbeddedKinematics";
     for (SceneKind kind : scenes_for(*scheme_)) {
       for (int trial = 0; trial < kTrials; ++trial) {
         ContactScene sc = scene_for(*scheme_, kind, 1000u * static_cast<unsigned>(kind) + static_cast<unsigned>(trial));
@@ -343,6 +344,7 @@ TEST_P(ContactSchemeContract, FrameAndPointAreConsistent) {
 }
 
 TEST_P(ContactSchemeContract, NoMotionGivesNoSlip) {
+  if (scheme_->embeds()) GTEST_SKIP() << "a surface-contact check; embedded schemes: EmbeddedKinematics";
   for (SceneKind kind : scenes_for(*scheme_)) {
     for (int trial = 0; trial < kTrials; ++trial) {
       ContactScene sc = scene_for(*scheme_, kind, 7u + 1000u * static_cast<unsigned>(kind) + static_cast<unsigned>(trial));
@@ -365,6 +367,7 @@ TEST_P(ContactSchemeContract, NoMotionGivesNoSlip) {
 }
 
 TEST_P(ContactSchemeContract, RigidMasterMotionPlusSlaveMotion) {
+  if (scheme_->embeds()) GTEST_SKIP() << "a surface-contact check; embedded schemes: EmbeddedKinematics";
   std::mt19937 rng(42);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   for (SceneKind kind : scenes_for(*scheme_)) {
@@ -389,6 +392,85 @@ TEST_P(ContactSchemeContract, RigidMasterMotionPlusSlaveMotion) {
               << scene_name(kind) << " slave " << s << " tangent " << a;
       }
       EXPECT_GT(n_paired, 0) << scene_name(kind);
+    }
+  }
+}
+
+
+// Embedded schemes (embeds(): line_element). A root node inside one soil cell
+// with random weights, tangent and motion: the derivatives of q and of the
+// tied components match central differences, the point's nodes are the root
+// node and the cell's, and with no relative motion there is no slip.
+TEST_P(ContactSchemeContract, EmbeddedKinematics) {
+  if (!scheme_->embeds()) GTEST_SKIP() << "not an embedded scheme";
+  for (int dim : {2, 3}) {
+    for (int trial = 0; trial < kTrials; ++trial) {
+      std::mt19937 rng(500u + 10u * static_cast<unsigned>(dim) + static_cast<unsigned>(trial));
+      std::uniform_real_distribution<double> u(-1.0, 1.0);
+      ContactScene sc;
+      sc.dim = dim;
+      sc.geometry = dim == 3 ? Geometry::solid : Geometry::plane_strain;
+      sc.nodes_per_cell = dim == 3 ? 8 : 4;
+      sc.cell_type = dim == 3 ? rhizo::MasterCellType::hex8 : rhizo::MasterCellType::quad4;
+      for (int a = 0; a < sc.nodes_per_cell; ++a) {
+        Vec3 X(a & 1 ? 1.0 : -1.0, a & 2 ? 1.0 : -1.0, dim == 3 ? (a & 4 ? 1.0 : -1.0) : 0.0);
+        for (int i = 0; i < dim; ++i) X[i] += 0.1 * u(rng);
+        sc.add_master(X);
+        sc.cells.push_back(a);
+      }
+      sc.add_slave(Vec3(0.1 * u(rng), 0.1 * u(rng), dim == 3 ? 0.1 * u(rng) : 0.0), 0.2);
+      sc.build();  // reference = current positions
+      sc.slave_cell = {0};
+      double sum = 0.0;
+      for (int a = 0; a < sc.nodes_per_cell; ++a) sum += sc.slave_weights.emplace_back(1.0 + 0.5 * u(rng));
+      for (double& w : sc.slave_weights) w /= sum;
+      Vec3 t(u(rng), u(rng), dim == 3 ? u(rng) : 0.0);
+      sc.slave_tangent = {t.normalized()};
+      sc.normal_penalty = 1.0e3;
+      // Motion: current positions away from the reference, start of step in between.
+      for (auto* x : {&sc.slave_x, &sc.master_x})
+        for (auto& p : *x)
+          for (int i = 0; i < dim; ++i) p[i] += 0.05 * u(rng);
+      sc.slave_x_old = sc.slave_x;
+      sc.master_x_old = sc.master_x;
+      for (auto* x : {&sc.slave_x_old, &sc.master_x_old})
+        for (auto& p : *x)
+          for (int i = 0; i < dim; ++i) p[i] -= 0.03 * u(rng);
+      ContactPairing pairing;
+      scheme_->pair(sc.surfaces(), 0, pairing);
+      ASSERT_EQ(pairing.facet, 0) << "the pairing is the slave node's cell";
+      ContactKinematics k;
+      ASSERT_TRUE(scheme_->kinematics(sc.surfaces(), 0, pairing, k));
+      ASSERT_EQ(k.n_nodes, 1 + sc.nodes_per_cell);
+      EXPECT_EQ(k.nodes[0].side, ContactNode::slave);
+      for (int a = 1; a < k.n_nodes; ++a) EXPECT_EQ(k.nodes[static_cast<std::size_t>(a)].side, ContactNode::master);
+      EXPECT_EQ(k.area, 0.2);
+      const int n_dofs = k.n_nodes * dim;
+      for (int j = 0; j < n_dofs; ++j) {
+        double& x = sc.coordinate(k.nodes[static_cast<std::size_t>(j / dim)], j % dim);
+        const double x0 = x;
+        ContactKinematics side[2];
+        for (int sign = 0; sign < 2; ++sign) {
+          x = x0 + (sign == 0 ? kFdStep : -kFdStep);
+          side[sign].n_tied = 0;
+          ASSERT_TRUE(scheme_->kinematics(sc.surfaces(), 0, pairing, side[sign]));
+        }
+        x = x0;
+        const Eigen::Vector3d dq = (values(side[0]) - values(side[1])) / (2.0 * kFdStep);
+        const Eigen::Vector3d dt = (side[0].tied_gap - side[1].tied_gap) / (2.0 * kFdStep);
+        for (int r = 0; r < 3; ++r) {
+          EXPECT_NEAR(k.jacobian(r, j), dq[r], 1e-7) << "dim " << dim << " row " << r << " dof " << j;
+          if (r < k.n_tied) EXPECT_NEAR(k.tied_jacobian(r, j), dt[r], 1e-7) << "dim " << dim << " tie " << r << " dof " << j;
+        }
+        for (int r = 0; r < 3; ++r)
+          EXPECT_EQ(k.hessian[static_cast<std::size_t>(r)].topLeftCorner(n_dofs, n_dofs).cwiseAbs().maxCoeff(), 0.0)
+              << "linear kinematics";
+      }
+      // No motion over the step: no slip.
+      sc.slave_x_old = sc.slave_x;
+      sc.master_x_old = sc.master_x;
+      ASSERT_TRUE(scheme_->kinematics(sc.surfaces(), 0, pairing, k));
+      EXPECT_EQ(k.slip_increment[0], 0.0);
     }
   }
 }
