@@ -37,6 +37,10 @@
 // Φ_ξ = 0 removes the only term with the inexact Hessian. Values change by
 // round-off only, since the start is already converged.
 //
+// The smooth normal field of nts_stabilised (3-D): the nodal normals are those
+// of the start of the step (constants within it, so a point keeps only its
+// facet's nodes), and x_s = x̄(ξ) + g ñ(ξ) is solved for (ξ1, ξ2, g) by Newton
+// in doubles, then two Newton iterations in jets, as for quad4.
 // The smooth normal field of nts_stabilised (2-D): nodal normals
 // n_m = unit(Σ_{f ∋ m} n_f) over the facets adjacent to master node m; on a
 // segment ñ(ξ) = (1-ξ) n_1 + ξ n_2, g_N = (x_s - x̄)·ñ/|ñ|, normal ñ/|ñ|. The
@@ -158,6 +162,22 @@ inline bool inside_facet(int dim, int nodes_per_facet, const Vec2& xi, double ex
   if (dim == 2) return xi[0] >= -extension && xi[0] <= 1.0 + extension;
   if (nodes_per_facet == 3) return xi[0] >= -extension && xi[1] >= -extension && xi[0] + xi[1] <= 1.0 + extension;
   return std::abs(xi[0]) <= 1.0 + 2.0 * extension && std::abs(xi[1]) <= 1.0 + 2.0 * extension;
+}
+
+/// Tolerance of the inside test for a projection with gap g_N on `facet`. A
+/// penetrating node at a facet's edge (the free end of a surface, a vertex or
+/// edge of a faceted curved surface, the edge of a surface cut by a symmetry
+/// plane) projects outside it by up to |g_N| tan(tilt): accept an overshoot of
+/// 4 |g_N| / h in facet coordinates (h the facet's first edge; 3-D facet
+/// coordinates span 2), or the node is lost once its penetration exceeds
+/// ~1e-10 h (seen on the contact patch test at eps_N = 1e11, and for every
+/// node of a root whose nodes sit radially outside the vertices of a faceted
+/// hole). Open nodes keep the strict test: the dead zone of a convex vertex
+/// is the classic scheme's.
+inline double inside_tolerance(const ContactSurfaces& s, int facet, double gap) {
+  const int* fn = s.facet(facet);
+  const double h = (s.master_x[static_cast<std::size_t>(fn[1])] - s.master_x[static_cast<std::size_t>(fn[0])]).norm();
+  return kInsideTolerance + (gap < 0.0 && h > 0.0 ? -4.0 * gap / h : 0.0);
 }
 
 /// The nearest point of the parametric facet to xi (a clamp, in facet coordinates).
@@ -372,6 +392,90 @@ PointJets<N> evaluate_smooth_segment(const PointNodes& p, const SmoothStencil& s
   return r;
 }
 
+/// 3-D smooth normal field of nts_stabilised: the nodal normal of master node
+/// m at the START of the step, unit(Σ unit corner normals of the facets around
+/// m) from master_x_old. It is constant within the step, so it enters the
+/// kinematics as data and the point keeps only its facet's nodes (a current
+/// 3-D nodal normal would tie ~17 nodes to a point). The field follows the
+/// master surface's rotation step by step, one step behind.
+inline Vec3 nodal_normal_at_step_start(const ContactSurfaces& s, int m) {
+  Vec3 sum = Vec3::Zero();
+  const int n = s.nodes_per_facet;
+  for (int f : s.facets_of(m)) {
+    const int* fn = s.facet(f);
+    int k = 0;
+    while (k < n && fn[k] != m) ++k;
+    if (k == n) continue;
+    const Vec3& x0 = s.master_x_old[static_cast<std::size_t>(fn[k])];
+    const Vec3 c = (s.master_x_old[static_cast<std::size_t>(fn[(k + 1) % n])] - x0)
+                       .cross(s.master_x_old[static_cast<std::size_t>(fn[(k + n - 1) % n])] - x0);
+    if (c.norm() > 0.0) sum += c.normalized();
+  }
+  return sum.norm() > 0.0 ? Vec3(sum.normalized()) : sum;
+}
+
+/// One exact Newton iteration on F = x_s - x̄(ξ) - g ñ(ξ) = 0 for (ξ1, ξ2, g),
+/// by Cramer's rule on the columns dF/dξ1, dF/dξ2, dF/dg. Returns the step size.
+template <int N>
+double smooth_facet_newton_step(int nodes_per_facet, const JetVec3<N>& xs, const JetVec3<N>* xm,
+                                const JetVec3<N>* nm, Xi<N>& xi, Jet<N>& g) {
+  const FacetPoint<N> fp = facet_point<N>(3, nodes_per_facet, xm, xi);
+  const FacetPoint<N> fn = facet_point<N>(3, nodes_per_facet, nm, xi);
+  const JetVec3<N> b = (xs - fp.x) - g * fn.x;  // -F... F = -(b): solve M d = b with M = -dF
+  const JetVec3<N> c0 = fp.dx[0] + g * fn.dx[0], c1 = fp.dx[1] + g * fn.dx[1], c2 = fn.x;
+  const JetVec3<N> c12 = cross(c1, c2);
+  const Jet<N> inv_det = inverse(dot(c0, c12));
+  const Jet<N> d0 = dot(b, c12) * inv_det, d1 = dot(c0, cross(b, c2)) * inv_det, d2 = dot(c0, cross(c1, b)) * inv_det;
+  xi[0] += d0;
+  xi[1] += d1;
+  g += d2;
+  return std::sqrt(d0.v * d0.v + d1.v * d1.v) + std::abs(d2.v);
+}
+
+/// Kinematics on a 3-D facet with the smooth (start-of-step nodal) normal
+/// field: x_s = x̄(ξ) + g ñ(ξ), ñ = Σ N_a n_a; g_N = (x_s - x̄)·ñ/|ñ|.
+template <int N>
+PointJets<N> evaluate_smooth_facet(const PointNodes& p, int nodes_per_facet, const std::array<Vec3, 4>& nodal,
+                                   const Vec2& xi_start, const Vec3& reference_tangent) {
+  constexpr int dim = 3;
+  PointJets<N> r;
+  const JetVec3<N> xs = position<N>(p, 0, dim);
+  std::array<JetVec3<N>, 4> xm, nm;
+  std::array<JetVec3<0>, 4> xm0, nm0;
+  for (int k = 0; k < nodes_per_facet; ++k) {
+    xm[k] = position<N>(p, k + 1, dim);
+    xm0[k] = position<0>(p, k + 1, dim);
+    nm[k] = JetVec3<N>::constant(nodal[k]);
+    nm0[k] = JetVec3<0>::constant(nodal[k]);
+  }
+  const JetVec3<0> xs0 = position<0>(p, 0, dim);
+  Xi<0> xi0 = {Jet<0>(xi_start[0]), Jet<0>(xi_start[1])};
+  Jet<0> g0(dot(xs0 - facet_point<0>(3, nodes_per_facet, xm0.data(), xi0).x,
+                normalized(facet_point<0>(3, nodes_per_facet, nm0.data(), xi0).x)).v);
+  bool converged = false;
+  const double scale = (xm0[1].value() - xm0[0].value()).norm();
+  for (int it = 0; it < 50 && !converged; ++it) {
+    const double step = smooth_facet_newton_step<0>(nodes_per_facet, xs0, xm0.data(), nm0.data(), xi0, g0);
+    if (!std::isfinite(step) || std::abs(xi0[0].v) > 1e3 || std::abs(xi0[1].v) > 1e3) break;
+    converged = step < 1e-14 * (1.0 + std::abs(xi0[0].v) + std::abs(xi0[1].v) + std::abs(g0.v) / scale);
+  }
+  if (!converged) return r;
+  r.xi = {Jet<N>(xi0[0].v), Jet<N>(xi0[1].v)};
+  Jet<N> g(g0.v);
+  for (int it = 0; it < 2; ++it) smooth_facet_newton_step<N>(nodes_per_facet, xs, xm.data(), nm.data(), r.xi, g);
+  const FacetPoint<N> fp = facet_point<N>(3, nodes_per_facet, xm.data(), r.xi);
+  const JetVec3<N> n = normalized(facet_point<N>(3, nodes_per_facet, nm.data(), r.xi).x);
+  finish<N>(p, dim, xs, xm.data(), nodes_per_facet, fp, n, reference_tangent, r);
+  return r;
+}
+
+inline std::array<Vec3, 4> facet_nodal_normals(const ContactSurfaces& s, int facet) {
+  std::array<Vec3, 4> nodal{};
+  const int* fn = s.facet(facet);
+  for (int k = 0; k < s.nodes_per_facet; ++k) nodal[k] = nodal_normal_at_step_start(s, fn[k]);
+  return nodal;
+}
+
 /// Copies the jets into the host's ContactKinematics. False if the projection
 /// does not exist.
 template <int N>
@@ -426,6 +530,13 @@ inline Projection project_on_smooth_segment(const ContactSurfaces& s, int slave,
   return to_projection(evaluate_smooth_segment<0>(p, st, Vec3::Zero()));
 }
 
+/// Projection of slave node `slave` on 3-D `facet` along the smooth normal field.
+inline Projection project_on_smooth_facet(const ContactSurfaces& s, int slave, int facet, const Vec2& xi_start) {
+  const PointNodes p = facet_nodes(s, slave, facet);
+  return to_projection(evaluate_smooth_facet<0>(p, s.nodes_per_facet, facet_nodal_normals(s, facet), xi_start,
+                                                Vec3::Zero()));
+}
+
 /// x̄(xi) on `facet`, in doubles.
 inline Vec3 point_on_facet(const ContactSurfaces& s, int facet, const Vec2& xi) {
   std::array<JetVec3<0>, 4> xm;
@@ -469,6 +580,20 @@ inline bool smooth_segment_kinematics(const ContactSurfaces& s, int slave, int f
     case 9: return copy_kinematics(evaluate_smooth_segment<18>(p, st, t), p, s, slave, out);
     default: return false;
   }
+}
+
+/// Kinematics of slave node `slave` on 3-D `facet` with the smooth normal field.
+inline bool smooth_facet_kinematics(const ContactSurfaces& s, int slave, int facet, const ContactPairing& pairing,
+                                    ContactKinematics& out) {
+  const PointNodes p = facet_nodes(s, slave, facet);
+  const std::array<Vec3, 4> nodal = facet_nodal_normals(s, facet);
+  const Vec2& xi = pairing.xi;
+  const Vec3& t = pairing.reference_tangent;
+  if (s.dim == 3 && s.nodes_per_facet == 3)
+    return copy_kinematics(evaluate_smooth_facet<12>(p, 3, nodal, xi, t), p, s, slave, out);
+  if (s.dim == 3 && s.nodes_per_facet == 4)
+    return copy_kinematics(evaluate_smooth_facet<15>(p, 4, nodal, xi, t), p, s, slave, out);
+  return false;
 }
 
 }  // namespace rhizo::node_to_segment

@@ -52,15 +52,7 @@ public:
     for (int f : near) {
       const nts::Projection pr = nts::project_on_facet(s, slave, f, rhizo::Vec2::Zero());
       if (!pr.found) continue;
-      // A penetrating node at a facet's end (the free end of a surface, or a
-      // vertex) projects outside it by up to |g_N| tan(tilt) / h: accept that
-      // overshoot, or the node is lost once the penetration exceeds ~1e-10 h
-      // (seen on the contact patch test at eps_N = 1e11). Open nodes keep the
-      // strict test: the dead zone of a convex vertex is the classic scheme's.
-      const int* fn = s.facet(f);
-      const double h = (s.master_x[static_cast<std::size_t>(fn[1])] - s.master_x[static_cast<std::size_t>(fn[0])]).norm();
-      const double tol = nts::kInsideTolerance + (pr.gap < 0.0 && h > 0.0 ? -pr.gap / h : 0.0);
-      if (!nts::inside_facet(s.dim, s.nodes_per_facet, pr.xi, tol)) continue;
+      if (!nts::inside_facet(s.dim, s.nodes_per_facet, pr.xi, nts::inside_tolerance(s, f, pr.gap))) continue;
       const double g = std::abs(pr.gap);
       if (g <= s.search_radius && g < best_gap) {
         best = f;

@@ -27,12 +27,14 @@
 // earlier facet hysteresis, ξ ∈ [-h, 1 + h], made the gap jump by about
 // h L sin θ at a vertex that turns by θ).
 //
-// 3-D (solid, tri3 or quad4 facets): the same pairing with the facet normal
-// (a smooth 3-D field would give ~17 nodes per point, more than a contact
-// point holds); if no facet around the anchor or from the search contains the
-// projection, the facet around the nearest node whose clamped projection is
-// nearest (this covers the dead zone at a convex edge by extending the
-// nearest facet's plane, with the normal jump of the classic scheme).
+// 3-D (solid, tri3 or quad4 facets): the same pairing, and a smooth normal
+// field built from the nodal normals at the START of the step (a current 3-D
+// nodal normal would tie ~17 nodes to a point, more than a contact point
+// holds; the start-of-step field is data within the step, so the tangent
+// stays exact and the point keeps its facet's nodes). The field follows the
+// master's rotation one step behind. x_s = x̄(ξ) + g ñ(ξ) is continuous across
+// facet edges, as in 2-D. A node whose projection lies on no facet is beyond
+// a free end of the master surface, and open.
 //
 // In both: a node whose nearest master node is not on the facet containing its
 // projection is paired with the nearest containing facet found by the search.
@@ -115,7 +117,7 @@ public:
     s.search->facets_near(xs, near);
     for (int f : near) {
       const nts::Projection pr = project(s, slave, f, Vec2::Zero());
-      if (!carries(s, pr)) continue;
+      if (!carries(s, f, pr)) continue;
       if (best.facet < 0 || std::abs(pr.gap) < std::abs(best.projection.gap)) best = {f, pr};
     }
     if (best.facet >= 0) {
@@ -125,28 +127,15 @@ public:
         if (distance_to(fn[k]) < distance_to(anchor)) anchor = fn[k];
       return accept(anchor, best);
     }
-    if (s.dim == 2) return;
-
-    // 4. 3-D: the facet around the nearest node whose clamped projection is nearest.
-    double best_distance = std::numeric_limits<double>::infinity();
-    for (int f : s.facets_of(nearest)) {
-      const nts::Projection pr = project(s, slave, f, Vec2::Zero());
-      if (!pr.found) continue;
-      const Vec2 clamped = nts::clamp_to_facet(s.dim, s.nodes_per_facet, pr.xi);
-      const double distance = (xs - nts::point_on_facet(s, f, clamped)).norm();
-      if (distance <= s.search_radius && distance < best_distance) {
-        best = {f, pr};
-        best_distance = distance;
-      }
-    }
-    if (best.facet >= 0) accept(nearest, best);
+    // Otherwise the node faces no facet: it is beyond a free end of the master
+    // surface (the smooth field has no dead zone at an interior vertex or edge).
   }
 
   bool kinematics(const rhizo::ContactSurfaces& s, int slave, const rhizo::ContactPairing& pairing,
                   rhizo::ContactKinematics& out) const override {
     if (pairing.facet < 0 || pairing.facet >= s.n_facets()) return false;
     if (s.dim == 2) return nts::smooth_segment_kinematics(s, slave, pairing.facet, pairing, out);
-    return nts::facet_kinematics(s, slave, pairing.facet, pairing, out);
+    return nts::smooth_facet_kinematics(s, slave, pairing.facet, pairing, out);
   }
 
 private:
@@ -157,13 +146,14 @@ private:
 
   static nts::Projection project(const rhizo::ContactSurfaces& s, int slave, int facet, const Vec2& xi_start) {
     if (s.dim == 2) return nts::project_on_smooth_segment(s, slave, facet);
-    return nts::project_on_facet(s, slave, facet, xi_start);
+    return nts::project_on_smooth_facet(s, slave, facet, xi_start);
   }
 
-  /// The projection exists, lies inside the facet and within the search radius.
-  static bool carries(const rhizo::ContactSurfaces& s, const nts::Projection& pr) {
+  /// The projection exists, lies inside the facet (nts::inside_tolerance) and
+  /// within the search radius.
+  static bool carries(const rhizo::ContactSurfaces& s, int facet, const nts::Projection& pr) {
     return pr.found && std::abs(pr.gap) <= s.search_radius &&
-           nts::inside_facet(s.dim, s.nodes_per_facet, pr.xi, nts::kInsideTolerance);
+           nts::inside_facet(s.dim, s.nodes_per_facet, pr.xi, nts::inside_tolerance(s, facet, pr.gap));
   }
 
   /// Of the facets adjacent to master node m, the one that carries the
@@ -176,7 +166,7 @@ private:
     int n_inside = 0;
     for (int f : s.facets_of(m)) {
       const nts::Projection pr = project(s, slave, f, Vec2::Zero());
-      if (!carries(s, pr)) continue;
+      if (!carries(s, f, pr)) continue;
       ++n_inside;
       if (f == previous_facet) return {f, pr};
       if (best.facet < 0 || std::abs(pr.gap) < std::abs(best.projection.gap)) best = {f, pr};
@@ -194,7 +184,7 @@ private:
     for (int f : s.facets_of(m)) {
       if (s.facet(f)[forward ? 0 : 1] != m) continue;
       const nts::Projection pr = project(s, slave, f, Vec2::Zero());
-      if (carries(s, pr)) return {f, pr};
+      if (carries(s, f, pr)) return {f, pr};
     }
     return best;
   }

@@ -271,8 +271,11 @@ TEST_F(ContactSchemes, StabilisedPairsAboveAConvexEdgeIn3D) {
   EXPECT_EQ(classic.facet, -1);
   ContactPairing stabilised;
   const ContactKinematics k = paired(*scheme("nts_stabilised"), sc, 0, stabilised);
-  // The distance to the extended plane of either facet, 0.1 cos(atan 0.5).
-  EXPECT_NEAR(k.gap, 0.1 * 2.0 / std::sqrt(5.0), 1e-12);
+  // The smooth field's normal at the ridge is the nodal normal there, (0, 0, 1)
+  // by symmetry, so the node projects onto the ridge along it: g_N = 0.1, the
+  // normal is vertical, and there is no dead zone.
+  EXPECT_NEAR(k.gap, 0.1, 1e-12);
+  EXPECT_NEAR(k.normal[2], 1.0, 1e-12);
 }
 
 }  // namespace
