@@ -296,6 +296,8 @@ ContactInterface::ContactInterface(const Model& model, int index, std::span<cons
 
   // Per-point state.
   pairing_old_.assign(static_cast<std::size_t>(ns), ContactPairing{});
+  left_facet_.assign(static_cast<std::size_t>(ns), -2);
+  ping_pong_.assign(static_cast<std::size_t>(ns), 0);
   pairing_ = pairing_old_;
   const auto vars = in.law->state_variables();
   law_state_size_ = state_size(vars);
@@ -373,9 +375,22 @@ Status ContactInterface::evaluate(std::span<const double> u, std::span<const dou
   if (update_pairing && (in.scheme->repairs() || !paired_once_)) {
     if (!embedded_) search_.build(surf, radius_);
     for (int p : owned_points_) {
-      const int before = pairing_[static_cast<std::size_t>(p)].facet;
-      in.scheme->pair(surf, p, pairing_[static_cast<std::size_t>(p)]);
-      if (pairing_[static_cast<std::size_t>(p)].facet != before && paired_once_) ++pairing_changes;
+      const std::size_t pp = static_cast<std::size_t>(p);
+      // Ping-pong guard: a point whose pairing returns to the facet it left
+      // (A -> B -> A, open counting as a facet) a second time within the
+      // increment keeps its current pairing for the rest of it. Where the
+      // contact force jumps between two pairings (a node sliding off a free
+      // end of the master, a vertex of the classic scheme) Newton would
+      // otherwise cycle between them for ever; progressive sliding across
+      // facets is never a return, so it is not affected.
+      if (ping_pong_[pp] >= kMaxReturns) continue;
+      const ContactPairing current = pairing_[pp];
+      in.scheme->pair(surf, p, pairing_[pp]);
+      const int after = pairing_[pp].facet;
+      if (after == current.facet || !paired_once_) continue;
+      ++pairing_changes;
+      if (after == left_facet_[pp] && ++ping_pong_[pp] >= kMaxReturns) pairing_[pp] = current;
+      left_facet_[pp] = current.facet;
     }
     paired_once_ = true;
     // A pairing made once belongs to the converged state too, so that a
@@ -548,6 +563,8 @@ void ContactInterface::add_to(LinearSystem& system) const {
 
 void ContactInterface::commit() {
   law_old_ = law_new_;
+  std::fill(ping_pong_.begin(), ping_pong_.end(), 0);
+  std::fill(left_facet_.begin(), left_facet_.end(), -2);
   for (int p : owned_points_) {
     const std::size_t pp = static_cast<std::size_t>(p);
     slip_old_[pp] = results_[pp].slip;
@@ -558,6 +575,8 @@ void ContactInterface::commit() {
 
 void ContactInterface::restore() {
   law_new_ = law_old_;
+  std::fill(ping_pong_.begin(), ping_pong_.end(), 0);
+  std::fill(left_facet_.begin(), left_facet_.end(), -2);
   pairing_ = pairing_old_;
 }
 

@@ -128,6 +128,10 @@ private:
   bool paired_once_ = false;
   // Per-point state, double-buffered.
   std::vector<ContactPairing> pairing_old_, pairing_;
+  /// Ping-pong guard (evaluate()): per point, the facet its pairing last left
+  /// (-2: none) and how often it returned there within the increment.
+  static constexpr int kMaxReturns = 2;
+  std::vector<int> left_facet_, ping_pong_;
   int law_state_size_ = 0;
   std::vector<double> law_old_, law_new_;
   std::vector<double> slip_old_;  ///< accumulated slip path at the start of the step
