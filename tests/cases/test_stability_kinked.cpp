@@ -32,10 +32,13 @@
 namespace rhizo::testing {
 namespace {
 
-CaseResult kinked(const std::string& scheme) {
+/// The scheme as it is (guard = false: no host-side ping-pong guard, so the
+/// scheme's own pairing decides), or with the host's guard (the default).
+CaseResult kinked(const std::string& scheme, bool guard = false) {
   return run_case(std::string(RHIZO_CASES_DIR) + "/stability_kinked/stability_kinked.yaml",
-                  {"interfaces.block_on_bump.scheme.type=" + scheme},
-                  std::string(RHIZO_CASE_OUT) + "/stability_kinked_" + scheme);
+                  {"interfaces.block_on_bump.scheme.type=" + scheme,
+                   std::string("interfaces.block_on_bump.scheme.ping_pong_guard=") + (guard ? "true" : "false")},
+                  std::string(RHIZO_CASE_OUT) + "/stability_kinked_" + scheme + (guard ? "_guard" : ""));
 }
 
 /// Newton iterations of the worst converged increment: the residual history
@@ -58,6 +61,18 @@ TEST(StabilityKinked, StabilisedCompletesWithoutCutBacksWhereClassicFails) {
   EXPECT_NE(classic.report.status, RunStatus::completed) << "the classic scheme got through the press this time";
   EXPECT_GE(classic.report.cutbacks, 4);
   EXPECT_TRUE(classic.times.empty() || classic.times.back() < 1.0) << "it stops in the press, at the apex vertex";
+}
+
+// The host's ping-pong guard (on by default) gets the classic scheme through
+// the same scene, but not for free: it needs cut-backs where the stabilised
+// scheme needs none (measured: 3).
+TEST(StabilityKinked, HostGuardRescuesTheClassicSchemeAtTheCostOfCutBacks) {
+  const CaseResult classic = kinked("nts", /*guard=*/true);
+  ASSERT_EQ(classic.report.status, RunStatus::completed) << classic.report.message;
+  EXPECT_GE(classic.report.cutbacks, 1);
+  const CaseResult stabilised = kinked("nts_stabilised", /*guard=*/true);
+  ASSERT_EQ(stabilised.report.status, RunStatus::completed) << stabilised.report.message;
+  EXPECT_EQ(stabilised.report.cutbacks, 0);
 }
 
 }  // namespace

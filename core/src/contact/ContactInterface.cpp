@@ -389,7 +389,7 @@ Status ContactInterface::evaluate(std::span<const double> u, std::span<const dou
       const int after = pairing_[pp].facet;
       if (after == current.facet || !paired_once_) continue;
       ++pairing_changes;
-      if (after == left_facet_[pp] && ++ping_pong_[pp] >= kMaxReturns) pairing_[pp] = current;
+      if (in.ping_pong_guard && after == left_facet_[pp] && ++ping_pong_[pp] >= kMaxReturns) pairing_[pp] = current;
       left_facet_[pp] = current.facet;
     }
     paired_once_ = true;

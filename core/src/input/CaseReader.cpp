@@ -927,6 +927,7 @@ static Model read_case_impl(const std::string& path, const CaseOptions& options,
         in.tangential_penalty = penalty("tangential_penalty");
         in.penalty_factor = sr.real("penalty_factor", 10.0, Range::greater_than(0.0)).value();
         in.search_radius = sr.real("search_radius", 0.0, Range::at_least(0.0)).value();
+        in.ping_pong_guard = sr.flag("ping_pong_guard", true).value();
         const auto slave = sr.text("slave", std::nullopt, true);
         const auto master = sr.text("master", std::nullopt, true);
         const auto type = sr.text("type", std::nullopt, true);
@@ -934,7 +935,7 @@ static Model read_case_impl(const std::string& path, const CaseOptions& options,
           in.scheme_name = *type;
           in.scheme = build_plugin(file, sr, "type", *type, PluginKind::contact_scheme,
                                    {"type", "slave", "master", "normal_penalty", "tangential_penalty",
-                                    "penalty_factor", "search_radius"},
+                                    "penalty_factor", "search_radius", "ping_pong_guard"},
                                    owner, *plugins, diag,
                                    [&](const Parameters& p) { return plugins->make_contact_scheme(*type, p); });
           if (in.scheme && !in.scheme->supports(model.geometry))

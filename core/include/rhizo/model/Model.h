@@ -121,6 +121,10 @@ struct InterfaceSpec {
   /// Pairing distance [m]; 0 means `auto`: the larger of the two surfaces'
   /// largest facet sizes.
   double search_radius = 0.0;
+  /// Host-side hysteresis against pairing ping-pong (ContactInterface::evaluate):
+  /// a point that returns twice to the facet it left keeps its pairing for the
+  /// rest of the increment. Off shows a scheme's raw behaviour.
+  bool ping_pong_guard = true;
 };
 
 struct DisplacementBC {
