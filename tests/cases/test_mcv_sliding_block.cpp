@@ -40,11 +40,15 @@ double cohesion(double s) {
   return kCSat + s / (a + b * s);
 }
 
+/// cohesion_onset: 0 is the law of the closed form (full cohesion at any
+/// contact pressure): under the 7.7 kN drag at s = 100 kPa the block's edge
+/// node carries less than the default onset pressure 0.1 c(s), and the default
+/// law then mobilises less cohesion there (T 0.24 % below mu N + c(s) A).
 std::string law() {
   std::ostringstream os;
   os << "interfaces.block_on_base.law={model: mohr_coulomb_vilar, friction_coefficient: " << kMu
      << ", cohesion_saturated: " << kCSat << ", cohesion_dry: " << kCDry << ", friction_angle_effective: " << kPhi
-     << "}";
+     << ", cohesion_onset: 0}";
   return os.str();
 }
 
