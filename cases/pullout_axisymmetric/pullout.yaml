@@ -4,11 +4,11 @@
 # 1988). A root of radius r = 1 mm and embedded length L = 30 mm, Young's
 # modulus E = 50 MPa (Poisson ratio 0, so it does not neck away from the soil),
 # is pulled at its head. The interface is Mohr-Coulomb with cohesion
-# c = 10 kPa and friction 0.45 at zero confining pressure, with tangential
-# penalty k = 1e8 Pa/m: the interface shear spring of the closed form.
+# c = 10 kPa and friction 0.45, with tangential penalty k = 1e8 Pa/m: the
+# interface shear spring of the closed form.
 #   elastic head stiffness  K = E A beta tanh(beta L),  beta^2 = 2 pi r k / (E A)
-#                             = 30.0 kN/m  (beta L = 1.90)
-#   peak force              P = 2 pi r L c + mu N = 1.885 N + 0.45 N (every point slipping)
+#                             = 9.51 kN/m  (beta L = 1.90)
+#   peak force              P = 2 pi r L (c + mu p) = c A + mu N (every point slipping)
 # The root is 1 um wider than its hole: this interference (a confining
 # pressure of about eps_N x 1 um = 10 kPa) keeps the interface closed, since
 # a touching point with no pressure could open by round-off and lose its
