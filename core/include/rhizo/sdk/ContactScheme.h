@@ -25,6 +25,7 @@
 #pragma once
 
 #include <array>
+#include <cstdint>
 #include <span>
 #include <string>
 #include <vector>
@@ -183,7 +184,8 @@ public:
 };
 
 /// Spatial index over the master facets of one interface (bins over their
-/// bounding boxes; built in O(n log n), queried in O(1) per point on average).
+/// bounding boxes, only the occupied ones stored; built in O(n log n), queried
+/// in O(log n) per point, flat or curved surface).
 /// The host builds it in the current configuration before each pairing sweep.
 class ContactSearch {
 public:
@@ -199,11 +201,11 @@ public:
 
 private:
   int dim_ = 2;
-  Vec3 lo_ = Vec3::Zero();
-  double cell_ = 1.0;
-  std::array<int, 3> n_{1, 1, 1};
-  std::vector<int> offsets_;  ///< CSR over bins
-  std::vector<int> entries_;  ///< facet ids
+  Vec3 lo_ = Vec3::Zero();  ///< grid origin
+  double cell_ = 1.0;       ///< bin size
+  std::vector<std::uint64_t> keys_;   ///< sorted keys of the occupied bins
+  std::vector<std::size_t> offsets_;  ///< CSR: facets of bin b are entries_[offsets_[b] .. offsets_[b + 1])
+  std::vector<int> entries_;          ///< facet ids, ascending within a bin
   std::vector<Vec3> box_lo_, box_hi_;  ///< inflated bounding box of each facet
 };
 
