@@ -16,6 +16,8 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <map>
+#include <set>
 #include <sstream>
 
 #include "Commands.h"
@@ -55,25 +57,49 @@ STUDY.yaml:
     variations:
       - {name: scheme, key: interfaces.root_soil.scheme.type, values: [nts, nts_stabilised]}
       - {name: mesh, key: mesh.generate.1.cells, values: [[2, 30], [2, 60]], labels: [coarse, fine]}
+      - {name: pair, keys: [KEY1, KEY2], values: [[a1, a2], [b1, b2]]}  # one value sets several keys
     metrics:
-      - {name: peak, peak: pull_force}                        # largest value of a history column
+      - {name: peak, peak: pull_force}                        # largest |value| of a history column
       - {name: end, value_at: pull_force, time: 1.0}           # value at a time (linear interpolation)
       - {name: peak_error, peak: pull_force, reference: 2.59}  # relative error against a closed form
+      - {name: stiffness, initial_slope: pull_force, x: head_uy}  # y/x at the first increment
       - {name: curve_error, curve: pull_force, x: head_uy, reference_csv: ref.csv}  # RMS error vs a CSV curve
-    charts: {accuracy: peak_error, color: scheme, curves: {x: head_uy, y: pull_force}}
+    charts:
+      accuracy: peak_error          # or a list of metrics: one panel each
+      color: scheme                 # the variation that colours the markers and curves
+      curves: {x: head_uy, y: pull_force, x_label: "head displacement [m]", y_label: "pull force [N]",
+               reference_csv: [ref.csv], reference_label: [closed form],  # one or a list
+               zoom_x: 1.0e-3}          # a second panel: x from 0 to zoom_x
   output: {directory: out/study}
 Always reported: status, dofs, increments, newton_iterations, cutbacks, wall_seconds.
+
+Variants of different base cases (e.g. a solid root and an embedded truss root):
+  - one variation may give 'base:', a list with one case file per value (relative
+    to STUDY.yaml); a variant takes the base of its value there, else study.base;
+  - a key ending in '?' is optional: it is set in the variants whose base case has
+    it and skipped in the others (it must exist in at least one base); every other
+    key must exist in the base of every variant that sets it.
+    - {name: scheme, key: interfaces.root_soil.scheme, labels: [nts, line_element],
+       values: [{type: nts, ...}, {type: line_element, ...}], base: [solid.yaml, embedded.yaml]}
+    - {name: mesh, keys: [mesh.generate.0.cells, "bodies.root.root.cells_per_segment?"], ...}
+    (quote a key with '?' inside a [...] list: YAML reads '?]' as a token)
+A variant that fails (no convergence, or an input error in its case) is a row
+with its status and message; the study goes on. Exit status 0 unless the study
+file itself is wrong (2).
 )";
 
 struct Variation {
   std::string name;
-  std::vector<std::string> keys;
+  std::vector<std::string> keys;                 ///< without the optional marker '?'
+  std::vector<bool> optional;                    ///< per key: ends in '?' (set only where the base has it)
   std::vector<std::vector<std::string>> values;  ///< per value: one YAML text per key
   std::vector<std::string> labels;
+  std::vector<std::string> bases;                ///< per value: a base case file, or empty
+  SourceLocation where;
 };
 
 struct Metric {
-  enum class Kind { peak, value_at, curve } kind = Kind::peak;
+  enum class Kind { peak, value_at, initial_slope, curve } kind = Kind::peak;
   std::string name, column, x_column;
   double time = 0.0;
   std::optional<double> reference;
@@ -82,6 +108,7 @@ struct Metric {
 
 struct Variant {
   std::string id;
+  std::string base;                 ///< the case file this variant modifies
   std::vector<std::string> labels;  ///< per variation
   std::vector<std::string> overrides;
 };
@@ -99,8 +126,9 @@ std::string slug(std::string s) {
 }
 
 /// The key path must exist in the base case (a study varies what the case
-/// has); a missing key is an input error with "did you mean".
-void check_key(const YAML::Node& root, const std::string& key, const SourceLocation& where, Diagnostics& diag) {
+/// has); a missing key is an input error with "did you mean" (reported when
+/// diag is given; without it, only the answer).
+bool check_key(const YAML::Node& root, const std::string& key, const SourceLocation& where, Diagnostics* diag) {
   YAML::Node cur = YAML::Clone(root);
   std::stringstream ss(key);
   std::string walked;
@@ -109,27 +137,28 @@ void check_key(const YAML::Node& root, const std::string& key, const SourceLocat
       char* end = nullptr;
       const long i = std::strtol(part.c_str(), &end, 10);
       if (*end || i < 0 || i >= static_cast<long>(cur.size())) {
-        diag.error(where, "override key '" + key + "': '" + walked + "' is a list of " + std::to_string(cur.size()) +
+        if (diag) diag->error(where, "override key '" + key + "': '" + walked + "' is a list of " + std::to_string(cur.size()) +
                               " entries; '" + part + "' is not a valid index");
-        return;
+        return false;
       }
       cur = cur[static_cast<std::size_t>(i)];
     } else if (cur.IsMap()) {
       std::vector<std::string> keys;
       for (auto it = cur.begin(); it != cur.end(); ++it) keys.push_back(it->first.as<std::string>());
       if (std::find(keys.begin(), keys.end(), part) == keys.end()) {
-        diag.error(where, "override key '" + key + "': the base case has no key '" + part + "'" +
+        if (diag) diag->error(where, "override key '" + key + "': the base case has no key '" + part + "'" +
                               (walked.empty() ? "" : " in '" + walked + "'") + did_you_mean(part, keys) +
                               "; it has: " + MapReader::join(keys));
-        return;
+        return false;
       }
       cur = cur[part];
     } else {
-      diag.error(where, "override key '" + key + "': '" + walked + "' is a value, not a map or list");
-      return;
+      if (diag) diag->error(where, "override key '" + key + "': '" + walked + "' is a value, not a map or list");
+      return false;
     }
     walked += (walked.empty() ? "" : ".") + part;
   }
+  return true;
 }
 
 double interpolate(const std::vector<double>& x, const std::vector<double>& y, double at) {
@@ -205,6 +234,18 @@ double metric_value(const Metric& m, const Outcome& o) {
     case Metric::Kind::value_at:
       value = interpolate(o.times, y, m.time);
       break;
+    case Metric::Kind::initial_slope: {
+      // The secant y/x of the first increment that moved x (the initial
+      // stiffness when the first increment is still elastic).
+      const int xc = col(m.x_column);
+      if (xc < 0) return nan;
+      for (std::size_t i = 0; i < o.rows.size(); ++i)
+        if (const double x = o.rows[i][static_cast<std::size_t>(xc)]; x != 0.0) {
+          value = y[i] / x;
+          break;
+        }
+      break;
+    }
     case Metric::Kind::curve: {
       // RMS of (y - y_ref(x)) over the reference's range, relative to the
       // reference's largest |y|.
@@ -271,27 +312,42 @@ int cmd_study(const Communicator& comm, const Args& args) {
   MapReader top(file, root, "", diag);
   MapReader st(file, top.get("study"), "study", diag);
   if (!st.valid()) top.error_here("missing section 'study' (base, variations, metrics)");
-  const std::string base_rel = st.text("base", std::nullopt, true).value_or("");
-  const fs::path base = fs::path(file).parent_path() / base_rel;
+  const std::string base_rel = st.text("base", std::string()).value();
+  const fs::path study_dir = fs::path(file).parent_path();
   const std::string combine = st.text("combine", "product", false, {"product", "zip"}).value();
-  YAML::Node base_yaml;
-  if (!base_rel.empty()) {
+  // Base cases by path, read once: study.base and any per-value bases.
+  std::map<std::string, YAML::Node> base_yaml;
+  const auto load_base = [&](const std::string& rel, const YAML::Node& at) -> std::string {
+    const std::string path = (study_dir / rel).lexically_normal().string();
+    if (base_yaml.count(path)) return path;
     try {
-      base_yaml = YAML::LoadFile(base.string());
+      base_yaml[path] = YAML::LoadFile(path);
     } catch (const std::exception& e) {
-      st.error(st.get("base"), "cannot read the base case '" + base.string() + "': " + e.what());
+      st.error(at, "cannot read the base case '" + path + "': " + e.what());
+      base_yaml[path] = YAML::Node();
     }
-  }
+    return path;
+  };
+  const std::string base = base_rel.empty() ? std::string() : load_base(base_rel, st.get("base"));
   std::vector<Variation> variations;
+  int base_variation = -1;
   const YAML::Node vars = st.get("variations");
   if (!vars || !vars.IsSequence() || vars.size() == 0) st.error_here("'variations' must be a non-empty list");
   for (std::size_t i = 0; vars && vars.IsSequence() && i < vars.size(); ++i) {
     MapReader vr(file, vars[i], "variation " + std::to_string(i + 1), diag);
     Variation v;
     v.name = vr.text("name", "v" + std::to_string(i + 1)).value();
-    if (vr.has("key")) v.keys.push_back(vr.text("key", std::string()).value());
+    std::vector<std::string> raw_keys;
+    if (vr.has("key")) raw_keys.push_back(vr.text("key", std::string()).value());
     if (const YAML::Node ks = vr.get("keys"); ks && ks.IsSequence())
-      for (const auto& k : ks) v.keys.push_back(k.as<std::string>());
+      for (const auto& k : ks) raw_keys.push_back(k.as<std::string>());
+    for (std::string k : raw_keys) {
+      const bool opt = !k.empty() && k.back() == '?';
+      if (opt) k.pop_back();
+      v.keys.push_back(k);
+      v.optional.push_back(opt);
+    }
+    v.where = location_of(file, vr.get(vr.has("key") ? "key" : "keys"));
     if (v.keys.empty()) vr.error_here("give 'key: PATH' (or 'keys: [PATH, ...]' with a list of values per entry)");
     const YAML::Node values = vr.get("values");
     if (!values || !values.IsSequence() || values.size() == 0) vr.error_here("'values' must be a non-empty list");
@@ -310,11 +366,22 @@ int cmd_study(const Communicator& comm, const Args& args) {
       else
         for (std::size_t k = 0; k < ls.size(); ++k) v.labels[k] = ls[k].as<std::string>();
     }
-    if (base_yaml)
-      for (const auto& key : v.keys) check_key(base_yaml, key, location_of(file, vr.get(vr.has("key") ? "key" : "keys")), diag);
+    if (const YAML::Node bs = vr.get("base")) {
+      if (base_variation >= 0)
+        vr.error(bs, "only one variation may give per-value base cases (variation " +
+                         std::to_string(base_variation + 1) + " does)");
+      else if (!bs.IsSequence() || bs.size() != v.values.size())
+        vr.error(bs, "'base' must list one case file per value (" + std::to_string(v.values.size()) + ")");
+      else {
+        base_variation = static_cast<int>(i);
+        for (const auto& b : bs) v.bases.push_back(load_base(b.as<std::string>(), b));
+      }
+    }
     vr.finish();
     variations.push_back(std::move(v));
   }
+  if (base_rel.empty() && base_variation < 0)
+    st.error_here("missing the base case: give 'base: CASE.yaml', or 'base:' per value in one variation");
   std::vector<Metric> metrics;
   if (const YAML::Node ms = st.get("metrics")) {
     for (std::size_t i = 0; ms.IsSequence() && i < ms.size(); ++i) {
@@ -326,6 +393,10 @@ int cmd_study(const Communicator& comm, const Args& args) {
         m.kind = Metric::Kind::value_at;
         m.column = mr.text("value_at", std::string()).value();
         m.time = mr.real("time", std::nullopt, Range::any(), true).value_or(0.0);
+      } else if (mr.has("initial_slope")) {
+        m.kind = Metric::Kind::initial_slope;
+        m.column = mr.text("initial_slope", std::string()).value();
+        m.x_column = mr.text("x", std::nullopt, true).value_or("");
       } else if (mr.has("curve")) {
         m.kind = Metric::Kind::curve;
         m.column = mr.text("curve", std::string()).value();
@@ -340,22 +411,46 @@ int cmd_study(const Communicator& comm, const Args& args) {
           }
         }
       } else {
-        mr.error_here("give one of 'peak: COLUMN', 'value_at: COLUMN' (with 'time'), 'curve: COLUMN' (with 'x', 'reference_csv')");
+        mr.error_here("give one of 'peak: COLUMN', 'value_at: COLUMN' (with 'time'), 'initial_slope: COLUMN' (with 'x'), "
+                      "'curve: COLUMN' (with 'x', 'reference_csv')");
       }
       if (mr.has("reference")) m.reference = mr.real("reference", std::nullopt).value();
       mr.finish();
       metrics.push_back(std::move(m));
     }
   }
-  std::string accuracy, color, curve_x, curve_y;
+  std::string accuracy, color, curve_x, curve_y, curve_reference, curve_reference_label, curve_x_label,
+      curve_y_label, curve_zoom;
   if (YAML::Node ch = st.get("charts")) {
     MapReader cr(file, ch, "study.charts", diag);
-    accuracy = cr.text("accuracy", std::string()).value();
+    if (const YAML::Node acc = cr.get("accuracy"); acc && acc.IsSequence())
+      for (const auto& a : acc) accuracy += (accuracy.empty() ? "" : ",") + a.as<std::string>();
+    else
+      accuracy = cr.text("accuracy", std::string()).value();
     color = cr.text("color", std::string()).value();
     if (YAML::Node cv = cr.get("curves")) {
       MapReader cvr(file, cv, "study.charts.curves", diag);
       curve_x = cvr.text("x", std::string()).value();
       curve_y = cvr.text("y", std::string()).value();
+      // One reference curve or a list, with a label each.
+      const auto list = [](const YAML::Node& n) {
+        std::vector<std::string> out;
+        if (n && n.IsSequence())
+          for (const auto& x : n) out.push_back(x.as<std::string>());
+        else if (n && n.IsScalar())
+          out.push_back(n.Scalar());
+        return out;
+      };
+      for (const auto& ref : list(cvr.get("reference_csv"))) {
+        const std::string path = (study_dir / ref).lexically_normal().string();
+        if (!fs::exists(path)) cvr.error(cvr.get("reference_csv"), "cannot read '" + path + "'");
+        curve_reference += (curve_reference.empty() ? "" : "|") + path;
+      }
+      for (const auto& l : list(cvr.get("reference_label")))
+        curve_reference_label += (curve_reference_label.empty() ? "" : "|") + l;
+      curve_x_label = cvr.text("x_label", std::string()).value();
+      curve_y_label = cvr.text("y_label", std::string()).value();
+      if (cvr.has("zoom_x")) curve_zoom = yaml_text(cvr.get("zoom_x"));
       cvr.finish();
     }
     cr.finish();
@@ -376,8 +471,9 @@ int cmd_study(const Communicator& comm, const Args& args) {
   if (!diag.empty()) throw InputError(diag);
   if (!out_dir.empty()) directory = out_dir;
 
-  // 2. The variants.
+  // 2. The variants (each override key checked against the variant's base).
   std::vector<Variant> variants;
+  std::set<std::string> reported;
   const std::size_t nv = variations.size();
   std::vector<std::size_t> index(nv, 0);
   const std::size_t count = combine == "zip" ? variations.front().values.size() : [&] {
@@ -392,14 +488,40 @@ int cmd_study(const Communicator& comm, const Args& args) {
       if (combine != "zip") rest /= variations[k].values.size();
     }
     Variant v;
+    v.base = base_variation >= 0 ? variations[static_cast<std::size_t>(base_variation)]
+                                       .bases[index[static_cast<std::size_t>(base_variation)]]
+                                 : base;
+    const YAML::Node& by = base_yaml[v.base];
     for (std::size_t k = 0; k < nv; ++k) {
       const Variation& var = variations[k];
       v.labels.push_back(var.labels[index[k]]);
-      for (std::size_t j = 0; j < var.keys.size(); ++j) v.overrides.push_back(var.keys[j] + "=" + var.values[index[k]][j]);
+      for (std::size_t j = 0; j < var.keys.size(); ++j) {
+        if (by && !check_key(by, var.keys[j], var.where, nullptr)) {
+          if (var.optional[j]) continue;  // not in this base: skipped
+          if (reported.insert(var.keys[j] + "\n" + v.base).second) {
+            Diagnostics one;
+            check_key(by, var.keys[j], var.where, &one);
+            for (const auto& d : one.errors())
+              diag.error(d.where, d.message + (base_variation >= 0 ? " (base '" + v.base + "')" : ""));
+          }
+          continue;
+        }
+        v.overrides.push_back(var.keys[j] + "=" + var.values[index[k]][j]);
+      }
       v.id += (v.id.empty() ? "" : "__") + slug(var.name + "-" + var.labels[index[k]]);
     }
     variants.push_back(std::move(v));
   }
+  // An optional key must be in at least one base (else it is a typo).
+  for (const auto& var : variations)
+    for (std::size_t j = 0; j < var.keys.size(); ++j)
+      if (var.optional[j]) {
+        bool anywhere = false;
+        for (const auto& [path, y] : base_yaml) anywhere = anywhere || (y && check_key(y, var.keys[j], var.where, nullptr));
+        if (!anywhere && !base_yaml.empty() && base_yaml.begin()->second)
+          check_key(base_yaml.begin()->second, var.keys[j], var.where, &diag);
+      }
+  if (!diag.empty()) throw InputError(diag);
 
   // 3. Run them; 4. the table.
   fs::create_directories(directory);
@@ -418,7 +540,7 @@ int cmd_study(const Communicator& comm, const Args& args) {
     if (comm.is_root())
       std::fprintf(stderr, "rhizo study: variant %zu/%zu  %s\n", i + 1, variants.size(), v.id.c_str());
     const std::string dir = directory + "/" + v.id;
-    const Outcome o = run_variant(comm, base.string(), v, dir);
+    const Outcome o = run_variant(comm, v.base, v, dir);
     const bool ok = o.report.status == RunStatus::completed;
     n_failed += ok ? 0 : 1;
     if (!comm.is_root()) continue;
@@ -455,6 +577,11 @@ int cmd_study(const Communicator& comm, const Args& args) {
   const char* python = fs::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
   std::string cmd = std::string(python) + " '" + script + "' '" + directory + "' --accuracy '" + accuracy +
                     "' --color '" + color + "' --curve-x '" + curve_x + "' --curve-y '" + curve_y + "'";
+  if (!curve_reference.empty())
+    cmd += " --curve-reference '" + curve_reference + "' --curve-reference-label '" + curve_reference_label + "'";
+  if (!curve_x_label.empty()) cmd += " --curve-x-label '" + curve_x_label + "'";
+  if (!curve_y_label.empty()) cmd += " --curve-y-label '" + curve_y_label + "'";
+  if (!curve_zoom.empty()) cmd += " --curve-zoom '" + curve_zoom + "'";
   if (std::system(cmd.c_str()) != 0)
     std::fprintf(stderr, "rhizo study: warning: the charts failed (needs python3-matplotlib): %s\n", cmd.c_str());
   return 0;

@@ -22,3 +22,13 @@ if(MPIEXEC_EXECUTABLE AND Python3_FOUND)
                    ${CMAKE_CURRENT_BINARY_DIR}/parallel)
   set_tests_properties(mpi.serial_equals_parallel PROPERTIES LABELS "mpi;cases" TIMEOUT 300)
 endif()
+
+# rhizo study: a reduced pull-out scheme study (four variants, one forced to
+# fail) through the command; study.csv rows, statuses and error bounds.
+if(Python3_FOUND)
+  add_test(NAME cases.study_pullout_schemes_reduced
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/study/check_study.py $<TARGET_FILE:rhizo>
+                   ${CMAKE_CURRENT_SOURCE_DIR}/study/pullout_schemes_reduced.yaml
+                   ${CMAKE_CURRENT_BINARY_DIR}/study_pullout_schemes_reduced)
+  set_tests_properties(cases.study_pullout_schemes_reduced PROPERTIES LABELS cases TIMEOUT 120)
+endif()
