@@ -27,6 +27,13 @@ double truss_element(const Vec3* X, const double* u, int dim, double EA, double*
   return EA * S * d.norm() / L;
 }
 
+bool truss_admissible(const Vec3* X, const double* u, int dim) {
+  const Vec3 D = X[1] - X[0];
+  Vec3 d = D;
+  for (int i = 0; i < dim; ++i) d[i] += u[dim + i] - u[i];
+  return d.dot(D) > 0.0 && 3.0 * d.squaredNorm() > D.squaredNorm();
+}
+
 double turning_angle(const Vec3& a, const Vec3& b) {
   return std::atan2(a[0] * b[1] - a[1] * b[0], a[0] * b[0] + a[1] * b[1]);
 }

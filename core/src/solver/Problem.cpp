@@ -307,6 +307,10 @@ Status Problem::assemble(int step, double time, double dt) {
     if (!re.hinge) {
       const auto& seg = root.segments[static_cast<std::size_t>(re.index)];
       gather(seg.data(), 2, X.data());
+      if (!truss_admissible(X.data(), ue_.data(), d)) {
+        worst = std::max(worst, worst_code(Status::inadmissible));
+        continue;
+      }
       truss_element(X.data(), ue_.data(), d, root.young_modulus * root.area(), Ke_.data(), Re_.data());
       system_->add(std::span<const long long>(dofs_.data(), 2 * d), std::span<const double>(Ke_.data(), 4 * d * d),
                    std::span<const double>(Re_.data(), 2 * d));

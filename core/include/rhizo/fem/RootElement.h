@@ -32,6 +32,14 @@ namespace rhizo {
 /// (2 dim). Returns the axial force N [N] (tension positive).
 double truss_element(const Vec3* X, const double* u, int dim, double EA, double* K, double* R);
 
+/// False if the truss's deformed state is on the spurious branch of the
+/// Green-Lagrange law: inverted (d . D <= 0) or compressed past the limit
+/// point lambda = 1/sqrt(3), beyond which the compressive force decreases
+/// with further shortening. A Newton iterate there could converge to a folded
+/// root (seen on a 90-cell embedded root pulled by 0.25 mm in one increment);
+/// the host treats it as an inadmissible state (step halving, cut-back).
+bool truss_admissible(const Vec3* X, const double* u, int dim);
+
 /// A 2-D bending hinge over 3 nodes (x_a, x_b, x_c), or 2 nodes (x_b, x_c)
 /// when `clamp` is nonzero (a clamped end: segment a is the fixed vector
 /// `clamp`). X, u: reference positions and displacements (2 per node) of the
