@@ -25,6 +25,7 @@
 #include "rhizo/input/CaseReader.h"
 #include "rhizo/input/MapReader.h"
 #include "rhizo/output/RunOutput.h"
+#include "rhizo/plugin/PluginManager.h"
 #include "rhizo/solver/Solver.h"
 
 #ifndef RHIZO_STUDY_SCRIPT_DIR_SOURCE
@@ -182,11 +183,13 @@ struct Outcome {
   std::string error;
 };
 
-Outcome run_variant(const Communicator& comm, const std::string& base, const Variant& v, const std::string& dir) {
+Outcome run_variant(const Communicator& comm, const std::string& base, const Variant& v, const std::string& dir,
+                    const std::shared_ptr<PluginManager>& plugins) {
   Outcome o;
   CaseOptions options;
   options.overrides = v.overrides;
   options.output_directory = dir;
+  options.plugins = plugins;
   try {
     const Model model = read_case(base, options);
     for (const auto& h : model.output.history) o.columns.push_back(h.name);
@@ -523,7 +526,9 @@ int cmd_study(const Communicator& comm, const Args& args) {
       }
   if (!diag.empty()) throw InputError(diag);
 
-  // 3. Run them; 4. the table.
+  // 3. Run them (one plugin registry for every variant: each library is
+  // loaded once); 4. the table.
+  const auto plugins = std::make_shared<PluginManager>();
   fs::create_directories(directory);
   std::ofstream csv;
   if (comm.is_root()) {
@@ -540,7 +545,7 @@ int cmd_study(const Communicator& comm, const Args& args) {
     if (comm.is_root())
       std::fprintf(stderr, "rhizo study: variant %zu/%zu  %s\n", i + 1, variants.size(), v.id.c_str());
     const std::string dir = directory + "/" + v.id;
-    const Outcome o = run_variant(comm, v.base, v, dir);
+    const Outcome o = run_variant(comm, v.base, v, dir, plugins);
     const bool ok = o.report.status == RunStatus::completed;
     n_failed += ok ? 0 : 1;
     if (!comm.is_root()) continue;

@@ -686,7 +686,7 @@ static Model read_case_impl(const std::string& path, const CaseOptions& options,
   MapReader top(file, root, "", diag);
 
   // 3. Plugins: plugin_path entries (relative to the case file), then defaults.
-  auto plugins = std::make_shared<PluginManager>();
+  auto plugins = options.plugins ? options.plugins : std::make_shared<PluginManager>();
   {
     std::vector<std::string> dirs;
     if (YAML::Node pp = top.get("plugin_path")) {

@@ -6,6 +6,7 @@
 // reporting (InputError). Only a fully valid input produces a Model.
 #pragma once
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -15,9 +16,15 @@
 
 namespace rhizo {
 
+class PluginManager;
+
 struct CaseOptions {
   std::vector<std::string> overrides;  ///< "key.path=value" (value is parsed as YAML)
   std::string output_directory;       ///< --out; overrides output.directory
+  /// Plugins already loaded (rhizo study: one registry for every variant);
+  /// the case's plugin folders are added to it, and a library already loaded
+  /// is not loaded again. Null: a fresh registry.
+  std::shared_ptr<PluginManager> plugins;
 };
 
 /// Throws InputError with every problem found.
