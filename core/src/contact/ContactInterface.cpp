@@ -134,12 +134,7 @@ void ContactInterface::build_embedded_topology() {
     h_master_ += (hi - lo).head(dim_).maxCoeff() / block.n_elements();
   }
 
-  slave_X_.resize(static_cast<std::size_t>(ns));
-  for (int p = 0; p < ns; ++p) slave_X_[static_cast<std::size_t>(p)] = mesh.nodes[slave_nodes_[static_cast<std::size_t>(p)]];
-  master_X_.resize(static_cast<std::size_t>(nm));
-  for (int m = 0; m < nm; ++m) master_X_[static_cast<std::size_t>(m)] = mesh.nodes[master_nodes_[static_cast<std::size_t>(m)]];
-  slave_x_ = slave_x_old_ = slave_X_;
-  master_x_ = master_x_old_ = master_X_;
+  set_reference_positions(mesh);
 
   // Embedding: the soil cell of every root node, fixed for the run.
   const std::vector<EmbeddedPoint> located = locate_points(mesh, block, slave_X_);
@@ -238,12 +233,7 @@ void ContactInterface::build_topology() {
           static_cast<int>(k) / nodes_per_facet_;
   }
 
-  slave_X_.resize(static_cast<std::size_t>(ns));
-  for (int p = 0; p < ns; ++p) slave_X_[static_cast<std::size_t>(p)] = mesh.nodes[slave_nodes_[static_cast<std::size_t>(p)]];
-  master_X_.resize(static_cast<std::size_t>(nm));
-  for (int m = 0; m < nm; ++m) master_X_[static_cast<std::size_t>(m)] = mesh.nodes[master_nodes_[static_cast<std::size_t>(m)]];
-  slave_x_ = slave_x_old_ = slave_X_;
-  master_x_ = master_x_old_ = master_X_;
+  set_reference_positions(mesh);
 }
 
 ContactInterface::ContactInterface(const Model& model, int index, std::span<const int> node_owner, int rank)
@@ -319,6 +309,17 @@ ContactInterface::ContactInterface(const Model& model, int index, std::span<cons
   current_nodes_.assign(static_cast<std::size_t>(ns), {});
   external_fields_ = model.resolve_fields(in.law->external_variables());
   external_.assign(external_fields_.size(), 0.0);
+}
+
+void ContactInterface::set_reference_positions(const Mesh& mesh) {
+  const auto place = [&](const std::vector<int>& nodes, std::vector<Vec3>& X) {
+    X.resize(nodes.size());
+    for (std::size_t k = 0; k < nodes.size(); ++k) X[k] = mesh.nodes[static_cast<std::size_t>(nodes[k])];
+  };
+  place(slave_nodes_, slave_X_);
+  place(master_nodes_, master_X_);
+  slave_x_ = slave_x_old_ = slave_X_;
+  master_x_ = master_x_old_ = master_X_;
 }
 
 ContactSurfaces ContactInterface::surfaces() const {

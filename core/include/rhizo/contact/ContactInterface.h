@@ -94,6 +94,8 @@ private:
   /// Slave and master nodes, areas, normals, facets and reference positions.
   void build_topology();
   void update_positions(std::span<const double> u, std::span<const double> u_old);
+  /// Reference (and initial current) positions of the slave and master nodes.
+  void set_reference_positions(const Mesh& mesh);
   ContactSurfaces surfaces() const;
 
   const Model& model_;
