@@ -131,7 +131,7 @@ void ContactInterface::build_embedded_topology() {
       lo = lo.cwiseMin(mesh.nodes[block.element(e)[a]]);
       hi = hi.cwiseMax(mesh.nodes[block.element(e)[a]]);
     }
-    h_master_ += (hi - lo).head(dim_).maxCoeff() / block.n_elements();
+    h_master_ += max_component(hi - lo, dim_) / block.n_elements();
   }
 
   set_reference_positions(mesh);

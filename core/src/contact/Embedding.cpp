@@ -62,7 +62,7 @@ std::vector<EmbeddedPoint> locate_points(const Mesh& mesh, const ElementBlock& b
     hi[e] = h + Vec3::Constant(pad);
     glo = glo.cwiseMin(lo[e]);
     ghi = ghi.cwiseMax(hi[e]);
-    mean += (h - l).head(dim).maxCoeff() / ne;
+    mean += max_component(h - l, dim) / ne;
   }
   const double cell = std::max(mean, 1e-300);
   std::array<int, 3> nb{1, 1, 1};

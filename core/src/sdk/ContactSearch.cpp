@@ -50,7 +50,7 @@ void ContactSearch::build(const ContactSurfaces& s, double margin) {
       a = a.cwiseMin(s.master_x[static_cast<std::size_t>(fn[k])]);
       b = b.cwiseMax(s.master_x[static_cast<std::size_t>(fn[k])]);
     }
-    size_sum += (b - a).head(dim).maxCoeff();
+    size_sum += max_component(b - a, dim);
     a.array() -= margin;
     b.array() += margin;
     if (dim == 2) a[2] = b[2] = 0.0;
@@ -64,7 +64,7 @@ void ContactSearch::build(const ContactSurfaces& s, double margin) {
   offsets_.clear();
   entries_.clear();
   if (nf == 0 || !finite) return;  // a non-finite coordinate (a diverged iterate): nothing is near
-  const double extent = (hi - lo_).head(dim).maxCoeff();
+  const double extent = max_component(hi - lo_, dim);
   cell_ = std::max({size_sum / nf + 2.0 * margin, 1e-12 * extent, std::numeric_limits<double>::min()});
 
   // The bins [i0, i1] (per axis) that box f overlaps; false if the grid is

@@ -34,4 +34,13 @@ inline Mat3 unflatten(const Vec9& v) {
   return T;
 }
 
+/// The largest of the first `dim` components of v (a box's largest side in
+/// 2-D or 3-D). Written as a loop: Eigen's vectorised head(dim).maxCoeff() on a
+/// fixed 3-vector draws a false -Warray-bounds from GCC 12.
+inline double max_component(const Vec3& v, int dim) {
+  double m = v[0];
+  for (int i = 1; i < dim; ++i) m = v[i] > m ? v[i] : m;
+  return m;
+}
+
 }  // namespace rhizo
