@@ -431,27 +431,10 @@ Status ContactInterface::evaluate(std::span<const double> u, std::span<const dou
     const double* st_old = law_old_.data() + pp * law_state_size_;
     current_nodes_[pp].clear();
     kin_.n_tied = 0;
-    if (!in.scheme->kinematics(surf, p, pairing_[pp], kin_)) {
-      // Unpaired: the point is open; the law state is that of an open point.
-      InterfacePointInput pin;
-      pin.normal_gap = radius_;
-      pin.n_tangential = dim_ - 1;
-      pin.normal_penalty = eps_N_;
-      pin.tangential_penalty = eps_T_;
-      pin.area = slave_area_[pp];
-      pin.time = time;
-      pin.dt = dt;
-      pin.external = external_;
-      InterfaceResponse r;
-      worst = std::max(worst, static_cast<int>(in.law->update(pin, ConstStateView(st_old, law_state_size_),
-                                                                StateView(st_new, law_state_size_), r)));
-      res.gap = radius_;
-      continue;
-    }
+    // The law's input: the point's kinematics, or, for an unpaired point, an
+    // open gap (the law then leaves the state of an open point).
     InterfacePointInput pin;
-    pin.normal_gap = kin_.gap;
-    pin.slip_increment = kin_.slip_increment;
-    pin.n_tangential = kin_.n_tangential;
+    pin.n_tangential = dim_ - 1;
     pin.normal_penalty = eps_N_;
     pin.tangential_penalty = eps_T_;
     pin.area = slave_area_[pp];
@@ -459,6 +442,17 @@ Status ContactInterface::evaluate(std::span<const double> u, std::span<const dou
     pin.time = time;
     pin.dt = dt;
     pin.external = external_;
+    if (!in.scheme->kinematics(surf, p, pairing_[pp], kin_)) {
+      pin.normal_gap = radius_;
+      InterfaceResponse r;
+      worst = std::max(worst, static_cast<int>(in.law->update(pin, ConstStateView(st_old, law_state_size_),
+                                                                StateView(st_new, law_state_size_), r)));
+      res.gap = radius_;
+      continue;
+    }
+    pin.normal_gap = kin_.gap;
+    pin.slip_increment = kin_.slip_increment;
+    pin.n_tangential = kin_.n_tangential;
     InterfaceResponse r;
     const Status st = in.law->update(pin, ConstStateView(st_old, law_state_size_), StateView(st_new, law_state_size_), r);
     worst = std::max(worst, static_cast<int>(st));
