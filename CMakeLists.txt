@@ -59,6 +59,20 @@ foreach(pkg Tpetra Belos Ifpack2 Amesos2)
   find_package(${pkg} REQUIRED)
 endforeach()
 
+# MUMPS (sparse direct LU, MPI-parallel), a dependency of trilinos-all-dev
+# that Debian's Amesos2 is not built with: rhizo calls its C API itself.
+# Without it the direct solver is KLU2.
+find_path(MUMPS_INCLUDE_DIR NAMES dmumps_c.h)
+find_library(DMUMPS_LIBRARY NAMES dmumps)
+find_library(MUMPS_COMMON_LIBRARY NAMES mumps_common)
+if(MUMPS_INCLUDE_DIR AND DMUMPS_LIBRARY AND MUMPS_COMMON_LIBRARY)
+  set(RHIZO_HAVE_MUMPS ON)
+  message(STATUS "rhizo: direct solver MUMPS (${DMUMPS_LIBRARY})")
+else()
+  set(RHIZO_HAVE_MUMPS OFF)
+  message(STATUS "rhizo: MUMPS not found (libmumps-dev); the direct solver is KLU2")
+endif()
+
 include(cmake/RhizoPlugin.cmake)
 
 add_subdirectory(core)

@@ -20,6 +20,9 @@ target_link_libraries(rhizo_sdk PUBLIC Eigen3::Eigen Boost::headers)
 target_compile_features(rhizo_sdk PUBLIC cxx_std_20)
 
 file(GLOB RHIZO_LINALG_SOURCES CONFIGURE_DEPENDS src/linalg/*.cpp src/common/*.cpp)
+if(NOT RHIZO_HAVE_MUMPS)
+  list(FILTER RHIZO_LINALG_SOURCES EXCLUDE REGEX "/Mumps\\.cpp$")
+endif()
 add_library(rhizo_linalg STATIC ${RHIZO_LINALG_SOURCES})
 target_include_directories(rhizo_linalg PUBLIC include ${CMAKE_CURRENT_BINARY_DIR}/include)
 target_include_directories(rhizo_linalg SYSTEM PRIVATE
@@ -28,6 +31,11 @@ target_include_directories(rhizo_linalg SYSTEM PRIVATE
 target_link_libraries(rhizo_linalg PUBLIC MPI::MPI_CXX PRIVATE
   ${Amesos2_LIBRARIES} ${Ifpack2_LIBRARIES} ${Belos_LIBRARIES} ${Tpetra_LIBRARIES}
   ${Amesos2_TPL_LIBRARIES} ${Ifpack2_TPL_LIBRARIES} ${Belos_TPL_LIBRARIES} ${Tpetra_TPL_LIBRARIES})
+if(RHIZO_HAVE_MUMPS)
+  target_compile_definitions(rhizo_linalg PRIVATE RHIZO_HAVE_MUMPS)
+  target_include_directories(rhizo_linalg SYSTEM PRIVATE ${MUMPS_INCLUDE_DIR})
+  target_link_libraries(rhizo_linalg PRIVATE ${DMUMPS_LIBRARY} ${MUMPS_COMMON_LIBRARY})
+endif()
 
 file(GLOB RHIZO_CORE_SOURCES CONFIGURE_DEPENDS
   src/plugin/*.cpp src/mesh/*.cpp src/fem/*.cpp src/contact/*.cpp src/solver/*.cpp src/input/*.cpp

@@ -1175,10 +1175,13 @@ static Model read_case_impl(const std::string& path, const CaseOptions& options,
     ls.ilut_drop = l.real("ilut_drop", 1e-6, Range::at_least(0.0)).value();
     ls.riluk_level = l.integer("riluk_level", 1, Range::closed(0, 10)).value();
     ls.schwarz_overlap = l.integer("schwarz_overlap", 1, Range::closed(0, 10)).value();
-    // KLU2 fill grows much faster in 3-D: measured 0.44 s at 4k DOFs, 40 s at 28k
-    // (docs/performance.md), so the default threshold depends on the dimension.
-    ls.direct_threshold =
-        l.integer("direct_threshold", model.mesh.dim == 3 ? 5000 : 25000, Range::at_least(0)).value();
+    ls.direct_solver = l.text("direct_solver", "mumps", false, {"mumps", "klu2"}).value();
+    // Direct fill grows much faster in 3-D. KLU2 (no supernodes): 0.44 s at 4k
+    // DOFs, 40 s at 28k; MUMPS: see docs/performance.md §11. So the default
+    // threshold depends on the dimension and on the direct solver.
+    const bool klu2 = ls.direct_solver == "klu2";
+    ls.direct_threshold = l.integer("direct_threshold", model.mesh.dim == 3 ? (klu2 ? 5000 : 60000) : 25000,
+                                    Range::at_least(0)).value();
     l.finish();
     MapReader t(file, r.get("time_step"), "solver.time_step", diag);
     model.time_step.cutback = t.real("cutback", 0.5, Range::open(0, 1)).value();

@@ -1,7 +1,9 @@
-// LinearSystem::solve: Amesos2 KLU2 (direct) or Belos GMRES / CG with an
-// Ifpack2 preconditioner. The only translation unit with the solver headers.
+// LinearSystem::solve: a direct LU (MUMPS, or Amesos2 KLU2) or Belos GMRES /
+// CG with an Ifpack2 preconditioner. The only translation unit with the
+// Trilinos solver headers.
 //
 // Reuse between solves (the graph of a LinearSystem never changes):
+//   MUMPS      analysis (ordering, symbolic) once, numeric LU every solve;
 //   KLU2       symbolic factorisation (ordering) once, numeric every solve;
 //   Ifpack2    initialize() (symbolic: graph of the factors, Schwarz overlap)
 //              once per preconditioner setting, compute() every solve;
@@ -9,7 +11,7 @@
 // Changing the settings rebuilds only what they affect, and a study that
 // alternates solvers on one system keeps both the direct and Krylov state.
 //
-// `auto`: KLU2 below direct_threshold global DOFs, otherwise GMRES with the
+// `auto`: direct below direct_threshold global DOFs, otherwise GMRES with the
 // configured preconditioner; the default ILUT becomes additive Schwarz with
 // ILUT subdomains in parallel (block-Jacobi ILUT degrades with the rank count).
 #include <chrono>
@@ -29,6 +31,9 @@
 #include <Teuchos_ParameterList.hpp>
 
 #include "LinearSystemImpl.h"
+#ifdef RHIZO_HAVE_MUMPS
+#include "Mumps.h"
+#endif
 
 namespace rhizo::linalg {
 
@@ -55,6 +60,9 @@ struct DirectState {
 
 struct SolverCache {
   DirectState direct;
+#ifdef RHIZO_HAVE_MUMPS
+  std::unique_ptr<Mumps> mumps;
+#endif
 
   std::string preconditioner_key;  ///< settings that `preconditioner` was built with
   Teuchos::RCP<Preconditioner> preconditioner;
@@ -237,6 +245,48 @@ double solve_direct(DirectState& d, const Teuchos::RCP<Matrix>& a, const Teuchos
   return relative_residual(*a, *x, *b);
 }
 
+#ifdef RHIZO_HAVE_MUMPS
+/// MUMPS on A x = b; returns ||b - A x|| / ||b||. `replicate(v, full)`
+/// copies an owned vector into a full-length one on every rank; the
+/// solution is left in x and in x_full (every rank).
+template <class Replicate>
+double solve_mumps(std::unique_ptr<Mumps>& mumps, const Matrix& a, Vector& x, const Vector& b,
+                   std::vector<double>& x_full, const Replicate& replicate, LinearSolveReport& report) {
+  auto t0 = std::chrono::steady_clock::now();
+  const auto local = a.getLocalMatrixHost();
+  const auto rows = a.getRowMap();
+  if (!mumps) {  // the entries' global (1-based) indices, once per graph
+    const auto cols = a.getColMap();
+    std::vector<int> ri, ci;
+    ri.reserve(local.nnz());
+    ci.reserve(local.nnz());
+    for (LO row = 0; row < static_cast<LO>(local.numRows()); ++row)
+      for (auto k = local.graph.row_map(row); k < local.graph.row_map(row + 1); ++k) {
+        ri.push_back(static_cast<int>(rows->getGlobalElement(row) + 1));
+        ci.push_back(static_cast<int>(cols->getGlobalElement(local.graph.entries(k)) + 1));
+      }
+    const auto* mpi = dynamic_cast<const Teuchos::MpiComm<int>*>(rows->getComm().get());
+    if (mpi == nullptr) throw std::logic_error("rhizo::LinearSystem: MUMPS needs an MPI communicator");
+    mumps = std::make_unique<Mumps>(*mpi->getRawMpiComm(), static_cast<long long>(rows->getGlobalNumElements()),
+                                    std::move(ri), std::move(ci));
+  }
+  if (!mumps->factorise(local.values.data())) return std::numeric_limits<double>::infinity();
+  report.setup_seconds = seconds_since(t0);
+  t0 = std::chrono::steady_clock::now();
+  replicate(b, x_full);  // rhs on every rank; rank 0's copy becomes the solution
+  mumps->solve(x_full);
+  rows->getComm()->broadcast(0, static_cast<int>(x_full.size() * sizeof(double)),
+                             reinterpret_cast<char*>(x_full.data()));
+  {
+    auto xv = x.getLocalViewHost(Tpetra::Access::OverwriteAll);
+    for (LO i = 0; i < static_cast<LO>(rows->getNodeNumElements()); ++i)
+      xv(i, 0) = x_full[static_cast<std::size_t>(rows->getGlobalElement(i))];
+  }
+  report.solve_seconds = seconds_since(t0);
+  return relative_residual(a, x, b);
+}
+#endif
+
 }  // namespace
 
 }  // namespace rhizo::linalg
@@ -271,8 +321,16 @@ LinearSolveReport LinearSystem::solve(const LinearSolverSettings& settings, std:
   }
 
   LinearSolveReport report;
+  // The direct solver: MUMPS where rhizo was built with it, else KLU2.
+  std::string direct = settings.direct_solver;
+  if (direct != "mumps" && direct != "klu2")
+    throw std::invalid_argument("rhizo::LinearSystem::solve: unknown direct solver '" + direct +
+                                "' (expected mumps or klu2)");
+#ifndef RHIZO_HAVE_MUMPS
+  direct = "klu2";
+#endif
   if (type == "direct")
-    report.method = "klu2";
+    report.method = direct;
   else if (preconditioner == "none")
     report.method = type;
   else if (preconditioner == "schwarz")
@@ -288,6 +346,15 @@ LinearSolveReport LinearSystem::solve(const LinearSolverSettings& settings, std:
   }
 
   if (type == "direct") {
+#ifdef RHIZO_HAVE_MUMPS
+    if (direct == "mumps") {
+      const auto replicate = [&m](const Vector& v, std::vector<double>& full) { m.replicate(v, full); };
+      const double residual = solve_mumps(cache.mumps, *m.matrix, *m.solution, *m.rhs, x_full, replicate, report);
+      report.achieved_tolerance = residual;
+      report.converged = std::isfinite(residual) && residual <= kDirectResidualLimit;
+      return report;
+    }
+#endif
     const double residual = solve_direct(cache.direct, m.matrix, m.solution, m.rhs, m.fill_params, report);
     report.achieved_tolerance = residual;
     report.converged = std::isfinite(residual) && residual <= kDirectResidualLimit;

@@ -22,7 +22,7 @@ namespace rhizo {
 class Communicator;
 
 struct LinearSolverSettings {
-  /// auto | direct | gmres | cg. `auto`: direct (KLU2) below direct_threshold
+  /// auto | direct | gmres | cg. `auto`: direct (direct_solver) below direct_threshold
   /// global DOFs, else GMRES; its default ILUT becomes Schwarz(ILUT) on >1 rank.
   std::string type = "auto";
   /// ilut | riluk | schwarz | relaxation | none. cg needs a symmetric one, so
@@ -36,6 +36,9 @@ struct LinearSolverSettings {
   int riluk_level = 1;                  ///< RILUK level of fill
   int schwarz_overlap = 1;              ///< additive Schwarz overlap
   std::string schwarz_subdomain = "ilut";  ///< Schwarz subdomain solver: ilut | riluk
+  /// mumps | klu2. MUMPS (multifrontal, BLAS-3) where rhizo was built with
+  /// it, else KLU2; KLU2 has no supernodes and is slow on 3-D meshes.
+  std::string direct_solver = "mumps";
   long long direct_threshold = 25000;   ///< `auto`: direct below this many global DOFs (KLU2 loses to cg+riluk above ~25k in 2-D)
 };
 
