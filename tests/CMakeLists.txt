@@ -8,6 +8,9 @@ file(GLOB RHIZO_UNIT_TEST_SOURCES CONFIGURE_DEPENDS unit/*.cpp)
 add_executable(rhizo_unit_tests ${RHIZO_UNIT_TEST_SOURCES})
 target_link_libraries(rhizo_unit_tests PRIVATE rhizo_core GTest::gtest)
 target_include_directories(rhizo_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+if(RHIZO_HAVE_MUMPS)
+  target_compile_definitions(rhizo_unit_tests PRIVATE RHIZO_HAVE_MUMPS)
+endif()
 target_compile_definitions(rhizo_unit_tests PRIVATE
   RHIZO_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
   RHIZO_BUILD_PLUGIN_DIR="${RHIZO_BUILD_PLUGIN_DIR}")

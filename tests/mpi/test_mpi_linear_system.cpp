@@ -71,7 +71,9 @@ int main(int argc, char** argv) {
   const double r[2] = {h / 2, h / 2};
   const std::vector<long long> fixed = {0, n_elem};  // only the owned ones are used
 
-  for (const auto& settings : {solver("direct", "none"), solver("gmres", "ilut"), solver("gmres", "riluk"),
+  rhizo::LinearSolverSettings klu2 = solver("direct", "none");
+  klu2.direct_solver = "klu2";
+  for (const auto& settings : {solver("direct", "none"), klu2, solver("gmres", "ilut"), solver("gmres", "riluk"),
                                solver("gmres", "schwarz"), solver("cg", "riluk"), solver("cg", "schwarz"),
                                solver("auto", "ilut")}) {
     system.begin_assembly();

@@ -74,6 +74,18 @@ LinearSolverSettings settings(const std::string& type, const std::string& precon
   return s;
 }
 
+#ifdef RHIZO_HAVE_MUMPS
+const std::string kDirect = "mumps";  // the default direct_solver
+#else
+const std::string kDirect = "klu2";  // built without MUMPS: direct_solver mumps falls back to KLU2
+#endif
+
+LinearSolverSettings direct_with(const std::string& solver) {
+  LinearSolverSettings s = settings("direct", "none");
+  s.direct_solver = solver;
+  return s;
+}
+
 struct SolverCase {
   std::string name;
   LinearSolverSettings settings;
@@ -96,7 +108,7 @@ TEST_P(EverySolver, Laplacian1DMatchesClosedForm) {
   if (!GetParam().method.empty()) {
     EXPECT_EQ(report.method, GetParam().method);
   }
-  if (report.method != "klu2") {
+  if (report.method != "klu2" && report.method != "mumps") {
     EXPECT_GT(report.iterations, 0);
   }
   EXPECT_LT(report.achieved_tolerance, 1e-11);
@@ -119,7 +131,9 @@ LinearSolverSettings auto_krylov() {
 
 INSTANTIATE_TEST_SUITE_P(
     LinearSystem, EverySolver,
-    ::testing::Values(SolverCase{"direct", settings("direct", "none"), "klu2"},
+    ::testing::Values(SolverCase{"direct", settings("direct", "none"), kDirect},
+                      SolverCase{"direct_klu2", direct_with("klu2"), "klu2"},
+                      SolverCase{"direct_mumps", direct_with("mumps"), kDirect},
                       SolverCase{"gmres_ilut", settings("gmres", "ilut"), "gmres+ilut"},
                       SolverCase{"gmres_riluk", settings("gmres", "riluk"), "gmres+riluk"},
                       SolverCase{"gmres_schwarz_ilut", schwarz("gmres", "ilut"), "gmres+schwarz(ilut)"},
@@ -133,9 +147,58 @@ INSTANTIATE_TEST_SUITE_P(
                       SolverCase{"cg_schwarz_riluk", schwarz("cg", "riluk"), "cg+schwarz(riluk)"},
                       SolverCase{"cg_relaxation", settings("cg", "relaxation"), "cg+relaxation"},
                       SolverCase{"cg_none", settings("cg", "none"), "cg"},
-                      SolverCase{"auto_small", settings("auto", "ilut"), "klu2"},
+                      SolverCase{"auto_small", settings("auto", "ilut"), kDirect},
                       SolverCase{"auto_large", auto_krylov(), ""}),
     [](const ::testing::TestParamInfo<SolverCase>& info) { return info.param.name; });
+
+#ifdef RHIZO_HAVE_MUMPS
+/// The 1-D Laplacian with the stiffness of element e scaled by scale(e).
+template <class Scale>
+void assemble_scaled(LinearSystem& system, const Laplace1D& p, const Scale& scale) {
+  system.begin_assembly();
+  for (const auto& e : p.elements) {
+    const double s = scale(e[0]) / p.h;
+    const double k[4] = {s, -s, -s, s};
+    const double r[2] = {p.h / 2, p.h / 2};
+    system.add(e, k, r);
+  }
+  system.finish_assembly();
+  system.apply_dirichlet(std::vector<long long>{0, p.n_elem});
+}
+
+// Requirement: with reuse_factors, a later matrix on the same graph is solved
+// by GMRES preconditioned with the earlier LU, to the full tolerance (for
+// K2 = 1.05 K1 the solution is the closed form / 1.05); when GMRES would need
+// more than reuse_max_iterations, the matrix is factorised afresh.
+TEST(LinearSystem, ReusedMumpsFactorsSolveALaterMatrix) {
+  const Communicator comm;
+  const Laplace1D p(comm, 40);
+  LinearSystem system(comm, p.n_dofs(), p.owned, p.elements);
+  LinearSolverSettings s = settings("direct", "none");
+  s.reuse_factors = true;
+  std::vector<double> u;
+
+  assemble_scaled(system, p, [](long long) { return 1.0; });
+  EXPECT_EQ(system.solve(s, u).method, "mumps");  // nothing to reuse yet
+  EXPECT_LT(p.max_error(u), 1e-10);
+
+  assemble_scaled(system, p, [](long long) { return 1.05; });
+  LinearSolveReport r = system.solve(s, u);
+  EXPECT_EQ(r.method, "mumps(reused)+gmres");
+  EXPECT_TRUE(r.converged);
+  EXPECT_GE(r.iterations, 1);
+  EXPECT_LT(p.max_error(u, 1.0 / 1.05), 1e-10);
+
+  // Half the elements twice as stiff: K1^-1 K3 has many distinct
+  // eigenvalues, so one GMRES iteration is not enough and MUMPS refactorises.
+  s.reuse_max_iterations = 1;
+  assemble_scaled(system, p, [&](long long e) { return e < p.n_elem / 2 ? 2.0 : 1.0; });
+  r = system.solve(s, u);
+  EXPECT_EQ(r.method, "mumps");
+  EXPECT_TRUE(r.converged);
+  EXPECT_LT(r.achieved_tolerance, 1e-12);
+}
+#endif
 
 // Requirement: dense_matrix() is the assembled global matrix; apply_dirichlet
 // zeroes the rows and columns of the fixed DOFs with a unit diagonal and a

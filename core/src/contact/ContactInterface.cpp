@@ -307,6 +307,7 @@ ContactInterface::ContactInterface(const Model& model, int index, std::span<cons
   tangent_.assign(static_cast<std::size_t>(ns), Vec3::Zero());
   pattern_.assign(static_cast<std::size_t>(ns), {});
   current_nodes_.assign(static_cast<std::size_t>(ns), {});
+  current_master_.assign(static_cast<std::size_t>(ns), {});
   external_fields_ = model.resolve_fields(in.law->external_variables());
   external_.assign(external_fields_.size(), 0.0);
 }
@@ -430,6 +431,7 @@ Status ContactInterface::evaluate(std::span<const double> u, std::span<const dou
     double* st_new = law_new_.data() + pp * law_state_size_;
     const double* st_old = law_old_.data() + pp * law_state_size_;
     current_nodes_[pp].clear();
+    current_master_[pp].clear();
     kin_.n_tied = 0;
     // The law's input: the point's kinematics, or, for an unpaired point, an
     // open gap (the law then leaves the state of an open point).
@@ -511,6 +513,7 @@ Status ContactInterface::evaluate(std::span<const double> u, std::span<const dou
       const int g = cn.side == ContactNode::slave ? slave_nodes_[static_cast<std::size_t>(cn.index)]
                                                   : master_nodes_[static_cast<std::size_t>(cn.index)];
       current_nodes_[pp].push_back(g);
+      if (cn.side == ContactNode::master) current_master_[pp].push_back(cn.index);
       for (int i = 0; i < dim_; ++i) block_dofs_[blk.offset + static_cast<std::size_t>(a * dim_ + i)] = static_cast<long long>(g) * dim_ + i;
     }
     blocks_.push_back(blk);
@@ -522,17 +525,34 @@ Status ContactInterface::evaluate(std::span<const double> u, std::span<const dou
 }
 
 void ContactInterface::grow_patterns() {
-  // Grow-only union of the nodes a point has coupled, so a point oscillating
-  // between two pairings does not rebuild the graph each time; capped so a
-  // point that slides far does not drag a long history of nodes along.
-  constexpr std::size_t kCap = 3 * kMaxContactNodes;
+  // A point's pattern: the nodes it couples now plus the master nodes of the
+  // facets around its master nodes (a one-facet ring). A point that slides
+  // onto a neighbouring facet then finds its DOFs in the graph already, so
+  // the graph (and the direct solver's analysis) is rebuilt when a point
+  // leaves its ring, not at each new facet (3-D pull-out: 32 -> see
+  // docs/performance.md §11). The union with the old pattern keeps a point
+  // that oscillates between two pairings from rebuilding each time; it is
+  // capped so that a point that slides far does not drag its history along.
+  constexpr std::size_t kCap = 4 * kMaxContactNodes;
+  std::vector<int> want, merged;
   for (int p : owned_points_) {
     std::vector<int>& pat = pattern_[static_cast<std::size_t>(p)];
     const std::vector<int>& cur = current_nodes_[static_cast<std::size_t>(p)];
     if (std::includes(pat.begin(), pat.end(), cur.begin(), cur.end())) continue;
-    std::vector<int> merged;
-    std::set_union(pat.begin(), pat.end(), cur.begin(), cur.end(), std::back_inserter(merged));
-    pat = merged.size() <= kCap ? std::move(merged) : cur;
+    want = cur;
+    if (!node_facet_offsets_.empty())  // side sets (embedded interfaces have cells, no facets)
+      for (int m : current_master_[static_cast<std::size_t>(p)])
+        for (int k = node_facet_offsets_[static_cast<std::size_t>(m)];
+             k < node_facet_offsets_[static_cast<std::size_t>(m) + 1]; ++k) {
+          const int* f = master_facets_.data() + static_cast<std::ptrdiff_t>(node_facets_[static_cast<std::size_t>(k)]) *
+                                                     nodes_per_facet_;
+          for (int a = 0; a < nodes_per_facet_; ++a) want.push_back(master_nodes_[static_cast<std::size_t>(f[a])]);
+        }
+    std::sort(want.begin(), want.end());
+    want.erase(std::unique(want.begin(), want.end()), want.end());
+    merged.clear();
+    std::set_union(pat.begin(), pat.end(), want.begin(), want.end(), std::back_inserter(merged));
+    pat = merged.size() <= kCap ? merged : want;
   }
   needs_pattern_ = false;
 }

@@ -16,6 +16,7 @@
 // ILUT subdomains in parallel (block-Jacobi ILUT degrades with the rank count).
 #include <chrono>
 #include <cmath>
+#include <functional>
 #include <iostream>
 #include <limits>
 #include <sstream>
@@ -58,18 +59,27 @@ struct DirectState {
   Teuchos::RCP<Vector> root_rhs, root_solution;
 };
 
+/// A Belos solver manager and its linear problem, kept while the settings
+/// (`key`) are unchanged.
+struct KrylovState {
+  std::string key;
+  Teuchos::RCP<KrylovSolver> solver;
+  Teuchos::RCP<Problem> problem;
+};
+
 struct SolverCache {
   DirectState direct;
 #ifdef RHIZO_HAVE_MUMPS
   std::unique_ptr<Mumps> mumps;
+  bool mumps_factors = false;               ///< mumps holds the factors of an earlier matrix
+  Teuchos::RCP<const Operator> factors_op;  ///< y = K_factored^-1 x, for GMRES with reused factors
+  KrylovState reuse_krylov;
 #endif
 
   std::string preconditioner_key;  ///< settings that `preconditioner` was built with
   Teuchos::RCP<Preconditioner> preconditioner;
 
-  std::string krylov_key;
-  Teuchos::RCP<KrylovSolver> krylov;
-  Teuchos::RCP<Problem> problem;
+  KrylovState krylov;
 };
 
 void SolverCacheDeleter::operator()(SolverCache* cache) const { delete cache; }
@@ -287,6 +297,89 @@ double solve_mumps(std::unique_ptr<Mumps>& mumps, const Matrix& a, Vector& x, co
 }
 #endif
 
+/// Belos GMRES or CG on A x = b from x = 0, preconditioned by `prec` (right
+/// for GMRES, so that the convergence test is on the true residual; left for
+/// Belos' CG, which tracks r and M^-1 r), or unpreconditioned if null.
+/// Fills report.iterations, achieved_tolerance and converged.
+void krylov_solve(KrylovState& k, const std::string& type, double tolerance, int max_iterations, int restart,
+                  const Teuchos::RCP<Matrix>& a, const Teuchos::RCP<Vector>& x, const Teuchos::RCP<Vector>& b,
+                  const Teuchos::RCP<const Operator>& prec, LinearSolveReport& report) {
+  auto belos = Teuchos::rcp(new Teuchos::ParameterList);
+  belos->set("Convergence Tolerance", tolerance);
+  belos->set("Maximum Iterations", max_iterations);
+  belos->set("Implicit Residual Scaling", "Norm of Initial Residual");
+  if (type == "gmres") {
+    const int blocks = std::max(1, std::min(restart, max_iterations));
+    belos->set("Num Blocks", blocks);
+    belos->set("Maximum Restarts", max_iterations / blocks + 1);
+    belos->set("Explicit Residual Scaling", "Norm of Initial Residual");
+  }
+  const std::string key = type + "\n" + describe(*belos);
+  belos->set("Verbosity", Belos::Errors + Belos::Warnings);
+  belos->set("Output Stream", Teuchos::rcpFromRef(std::cerr));  // warnings (rank 0) stay off stdout
+  if (k.solver.is_null() || key != k.key) {
+    Belos::SolverFactory<Scalar, MultiVector, Operator> factory;
+    k.solver = factory.create(type == "gmres" ? "GMRES" : "CG", belos);
+    k.key = key;
+  }
+  if (k.problem.is_null()) k.problem = Teuchos::rcp(new Problem(a, x, b));
+  k.problem->setLeftPrec(Teuchos::null);
+  k.problem->setRightPrec(Teuchos::null);
+  if (prec) {
+    if (type == "gmres")
+      k.problem->setRightPrec(prec);
+    else
+      k.problem->setLeftPrec(prec);
+  }
+  x->putScalar(0.0);
+  k.problem->setProblem(x, b);
+  k.solver->setProblem(k.problem);
+  const Belos::ReturnType result = k.solver->solve();
+  report.iterations = k.solver->getNumIters();
+  report.achieved_tolerance = relative_residual(*a, *x, *b);
+  // Belos reports "loss of accuracy" as unconverged when the tolerance is
+  // near round-off; a true residual within 10x of it is still a solve.
+  report.converged = std::isfinite(report.achieved_tolerance) &&
+                     (result == Belos::Converged || report.achieved_tolerance <= 10.0 * tolerance);
+}
+
+#ifdef RHIZO_HAVE_MUMPS
+/// The factors MUMPS holds, of an earlier matrix on the same graph, as an
+/// operator y = K_old^-1 x: the preconditioner of GMRES when the factors are
+/// reused (LinearSolverSettings::reuse_factors).
+class FactorsOperator final : public Operator {
+public:
+  using Replicate = std::function<void(const Vector&, std::vector<double>&)>;
+  FactorsOperator(Mumps& mumps, Teuchos::RCP<const Map> map, Replicate replicate)
+      : mumps_(mumps), map_(std::move(map)), replicate_(std::move(replicate)) {}
+  Teuchos::RCP<const Map> getDomainMap() const override { return map_; }
+  Teuchos::RCP<const Map> getRangeMap() const override { return map_; }
+  void apply(const MultiVector& x, MultiVector& y, Teuchos::ETransp mode = Teuchos::NO_TRANS,
+             Scalar alpha = Teuchos::ScalarTraits<Scalar>::one(),
+             Scalar beta = Teuchos::ScalarTraits<Scalar>::zero()) const override {
+    if (mode != Teuchos::NO_TRANS) throw std::logic_error("rhizo::FactorsOperator: no transpose solve");
+    for (std::size_t c = 0; c < x.getNumVectors(); ++c) {
+      replicate_(*x.getVector(c), full_);
+      mumps_.solve(full_);
+      map_->getComm()->broadcast(0, static_cast<int>(full_.size() * sizeof(double)),
+                                 reinterpret_cast<char*>(full_.data()));
+      auto yc = y.getVectorNonConst(c);
+      auto v = yc->getLocalViewHost(Tpetra::Access::ReadWrite);
+      for (LO i = 0; i < static_cast<LO>(map_->getNodeNumElements()); ++i) {
+        const double z = full_[static_cast<std::size_t>(map_->getGlobalElement(i))];
+        v(i, 0) = beta == 0.0 ? alpha * z : alpha * z + beta * v(i, 0);
+      }
+    }
+  }
+
+private:
+  Mumps& mumps_;
+  Teuchos::RCP<const Map> map_;
+  Replicate replicate_;
+  mutable std::vector<double> full_;
+};
+#endif
+
 }  // namespace
 
 }  // namespace rhizo::linalg
@@ -349,7 +442,28 @@ LinearSolveReport LinearSystem::solve(const LinearSolverSettings& settings, std:
 #ifdef RHIZO_HAVE_MUMPS
     if (direct == "mumps") {
       const auto replicate = [&m](const Vector& v, std::vector<double>& full) { m.replicate(v, full); };
+      // Reused factors: GMRES on the current K, preconditioned by the LU of
+      // an earlier K on this graph. Newton still sees the exact tangent
+      // (the solve is to `tolerance`); only the factorisation is skipped.
+      // If GMRES needs more than reuse_max_iterations, factorise afresh.
+      if (settings.reuse_factors && cache.mumps_factors) {
+        const auto t0 = std::chrono::steady_clock::now();
+        if (cache.factors_op.is_null())
+          cache.factors_op = Teuchos::rcp(new FactorsOperator(*cache.mumps, m.owned_map, replicate));
+        krylov_solve(cache.reuse_krylov, "gmres", settings.tolerance, settings.reuse_max_iterations,
+                     settings.reuse_max_iterations, m.matrix, m.solution, m.rhs, cache.factors_op, report);
+        report.solve_seconds = seconds_since(t0);
+        if (report.converged) {
+          report.method = "mumps(reused)+gmres";
+          m.replicate(*m.solution, x_full);
+          return report;
+        }
+      }
+      const double gmres_seconds = report.solve_seconds;  // spent on reused factors that were not good enough
       const double residual = solve_mumps(cache.mumps, *m.matrix, *m.solution, *m.rhs, x_full, replicate, report);
+      cache.mumps_factors = std::isfinite(residual);
+      report.solve_seconds += gmres_seconds;
+      report.iterations = 0;
       report.achieved_tolerance = residual;
       report.converged = std::isfinite(residual) && residual <= kDirectResidualLimit;
       return report;
@@ -377,45 +491,9 @@ LinearSolveReport LinearSystem::solve(const LinearSolverSettings& settings, std:
     report.setup_seconds = seconds_since(t0);
 
     t0 = std::chrono::steady_clock::now();
-    auto belos = Teuchos::rcp(new Teuchos::ParameterList);
-    belos->set("Convergence Tolerance", settings.tolerance);
-    belos->set("Maximum Iterations", settings.max_iterations);
-    belos->set("Implicit Residual Scaling", "Norm of Initial Residual");
-    if (type == "gmres") {
-      const int restart = std::max(1, std::min(settings.restart, settings.max_iterations));
-      belos->set("Num Blocks", restart);
-      belos->set("Maximum Restarts", settings.max_iterations / restart + 1);
-      belos->set("Explicit Residual Scaling", "Norm of Initial Residual");
-    }
-    const std::string key = type + "\n" + describe(*belos);
-    belos->set("Verbosity", Belos::Errors + Belos::Warnings);
-    belos->set("Output Stream", Teuchos::rcpFromRef(std::cerr));  // warnings (rank 0) stay off stdout
-    if (cache.krylov.is_null() || key != cache.krylov_key) {
-      Belos::SolverFactory<Scalar, MultiVector, Operator> factory;
-      cache.krylov = factory.create(type == "gmres" ? "GMRES" : "CG", belos);
-      cache.krylov_key = key;
-    }
-    if (cache.problem.is_null()) cache.problem = Teuchos::rcp(new Problem(m.matrix, m.solution, m.rhs));
-    // Right preconditioning for GMRES keeps the convergence test on the true
-    // residual; Belos' CG takes a left preconditioner (it tracks r and M^-1 r).
-    cache.problem->setLeftPrec(Teuchos::null);
-    cache.problem->setRightPrec(Teuchos::null);
-    if (cache.preconditioner) {
-      if (type == "gmres")
-        cache.problem->setRightPrec(cache.preconditioner);
-      else
-        cache.problem->setLeftPrec(cache.preconditioner);
-    }
-    cache.problem->setProblem(m.solution, m.rhs);
-    cache.krylov->setProblem(cache.problem);
-    const Belos::ReturnType result = cache.krylov->solve();
+    krylov_solve(cache.krylov, type, settings.tolerance, settings.max_iterations, settings.restart, m.matrix,
+                 m.solution, m.rhs, cache.preconditioner, report);
     report.solve_seconds = seconds_since(t0);
-    report.iterations = cache.krylov->getNumIters();
-    report.achieved_tolerance = relative_residual(*m.matrix, *m.solution, *m.rhs);
-    // Belos reports "loss of accuracy" as unconverged when the tolerance is
-    // near round-off; a true residual within 10x of it is still a solve.
-    report.converged = std::isfinite(report.achieved_tolerance) &&
-                       (result == Belos::Converged || report.achieved_tolerance <= 10.0 * settings.tolerance);
   }
 
   m.replicate(*m.solution, x_full);

@@ -5,6 +5,7 @@
 #include <mpi.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <thread>
 
 #include <Tpetra_Core.hpp>
@@ -17,11 +18,12 @@ bool g_started_tpetra = false;
 /// Limits OpenBLAS, when it is this process's BLAS (MUMPS factorises dense
 /// fronts with it), to the cores left to each rank of this node, so that
 /// ranks and BLAS threads do not oversubscribe the cores. The reference BLAS
-/// is single-threaded and has no such symbol.
+/// is single-threaded and has no such symbol; OPENBLAS_NUM_THREADS, when set,
+/// is left to rule.
 void limit_blas_threads() {
   using SetThreads = void (*)(int);
   auto* set = reinterpret_cast<SetThreads>(dlsym(RTLD_DEFAULT, "openblas_set_num_threads"));
-  if (set == nullptr) return;
+  if (set == nullptr || std::getenv("OPENBLAS_NUM_THREADS") != nullptr) return;  // the user's choice stands
   MPI_Comm node;
   MPI_Comm_split_type(MPI_COMM_WORLD, MPI_COMM_TYPE_SHARED, 0, MPI_INFO_NULL, &node);
   int ranks_here = 1;

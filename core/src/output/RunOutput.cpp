@@ -217,6 +217,19 @@ void RunOutput::finish(const RunReport& report) {
   j.set("linear_iterations", report.linear_iterations);
   j.set("wall_seconds", report.wall_seconds);
   j.set("field_frames", frames_);
+  {
+    const Problem::Timings& t = problem_.timings();  // rank 0's share
+    Json tj = Json::object();
+    tj.set("contact_seconds", t.contact);
+    tj.set("graph_seconds", t.graph);
+    tj.set("graph_rebuilds", t.graph_rebuilds);
+    tj.set("elements_seconds", t.elements);
+    tj.set("finish_assembly_seconds", t.finish);
+    tj.set("linear_setup_seconds", t.linear_setup);
+    tj.set("linear_solve_seconds", t.linear_solve);
+    tj.set("linear_solves", t.linear_solves);
+    j.set("timings", std::move(tj));
+  }
   if (problem_.has_contact()) {
     Json ifs = Json::array();
     for (const auto& ci : problem_.interfaces()) {

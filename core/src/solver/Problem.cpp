@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <chrono>
 
 #include "rhizo/fem/RootElement.h"
 #include "rhizo/fem/Shape.h"
@@ -220,6 +221,9 @@ Status Problem::assemble(int step, double time, double dt) {
   const int d = dim();
   int worst = 0;
 
+  using Clock = std::chrono::steady_clock;
+  const auto seconds = [](Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); };
+  auto t0 = Clock::now();
   // Contact first: pairing and point blocks; a pairing that couples new DOFs
   // widens the sparsity graph (collectively) before the matrix is filled.
   if (!interfaces_.empty()) {
@@ -235,6 +239,8 @@ Status Problem::assemble(int step, double time, double dt) {
       grow = grow || interfaces_[i].needs_new_pattern();
     }
     pairing_changes_ += changes;
+    timings_.contact += seconds(t0);
+    t0 = Clock::now();
     if (comm_.max(grow ? 1 : 0) > 0) {
       std::vector<std::vector<long long>> dofs = base_dofs_;
       for (auto& ci : interfaces_) {
@@ -242,8 +248,11 @@ Status Problem::assemble(int step, double time, double dt) {
         ci.append_patterns(dofs);
       }
       system_ = std::make_unique<LinearSystem>(comm_, n_dofs(), owned_dofs_, dofs);
+      ++timings_.graph_rebuilds;
     }
+    timings_.graph += seconds(t0);
   }
+  t0 = Clock::now();
   system_->begin_assembly();
 
   std::array<Vec3, kMaxNodes> X;
@@ -368,10 +377,14 @@ Status Problem::assemble(int step, double time, double dt) {
 
   for (const auto& ci : interfaces_) ci.add_to(*system_);
 
+  timings_.elements += seconds(t0);
+  t0 = Clock::now();
   system_->finish_assembly();
   reactions_ = system_->gather_rhs();
   system_->apply_dirichlet(fixed_owned_);
-  return static_cast<Status>(comm_.max(worst));
+  const auto status = static_cast<Status>(comm_.max(worst));
+  timings_.finish += seconds(t0);
+  return status;
 }
 
 LinearSolveReport Problem::solve(std::vector<double>& du) {
@@ -391,10 +404,16 @@ LinearSolveReport Problem::solve(std::vector<double>& du) {
     return r;
   };
   LinearSolveReport report = attempt(model_.linear);
-  if (!report.converged && model_.linear.type == "auto" && report.method != "klu2") {
+  timings_.linear_setup += report.setup_seconds;
+  timings_.linear_solve += report.solve_seconds;
+  ++timings_.linear_solves;
+  if (!report.converged && model_.linear.type == "auto" && report.method != "klu2" && report.method != "mumps") {
     LinearSolverSettings direct = model_.linear;
     direct.type = "direct";
     report = attempt(direct);
+    timings_.linear_setup += report.setup_seconds;
+    timings_.linear_solve += report.solve_seconds;
+    ++timings_.linear_solves;
   }
   for (double& x : du) x = -x;
   return report;

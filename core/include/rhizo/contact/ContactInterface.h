@@ -151,6 +151,7 @@ private:
   std::vector<long long> block_dofs_;
   std::vector<double> block_k_, block_r_;
   std::vector<std::vector<int>> current_nodes_;  ///< per owned point, this evaluation (sorted)
+  std::vector<std::vector<int>> current_master_;  ///< the master nodes among them, as master-surface indices
   ContactKinematics kin_;
   // External variables of the law (e.g. suction), from Model::fields, in
   // the order of the law's external_variables(); evaluated at each point's

@@ -111,6 +111,20 @@ public:
   /// slip, status.
   std::vector<double> interface_field(int interface, const std::string& name) const;
 
+  /// Where the wall time of the run went (this rank), for summary.json and
+  /// docs/performance.md.
+  struct Timings {
+    double contact = 0.0;     ///< interface evaluation: search, pairing, point blocks
+    double graph = 0.0;       ///< sparsity-graph rebuilds when contact couples new DOFs
+    int graph_rebuilds = 0;
+    double elements = 0.0;    ///< element kernels and their scatter into K, R
+    double finish = 0.0;      ///< ghost exchange, reactions, Dirichlet rows
+    double linear_setup = 0.0;  ///< factorisation or preconditioner
+    double linear_solve = 0.0;  ///< triangular solves or Krylov iterations
+    int linear_solves = 0;
+  };
+  const Timings& timings() const { return timings_; }
+
   /// Volume-averaged Cauchy stress of a body (collective).
   Mat3 average_stress(int body) const;
   /// Volume average of one double of the per-point state of a body (collective).
@@ -144,6 +158,7 @@ private:
   // its external_variables()), evaluated at the integration points of each
   // element into external_ before its update.
   std::vector<std::vector<std::shared_ptr<const ScalarField>>> body_fields_;
+  Timings timings_;
   // Scratch buffers, sized once (no allocation in the element loop).
   std::vector<double> Ke_, Re_, ue_, external_;
   std::vector<long long> dofs_;
