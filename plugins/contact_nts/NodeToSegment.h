@@ -157,6 +157,19 @@ FacetPoint<N> facet_point(int dim, int nodes_per_facet, const JetVec3<N>* xm, co
 
 /// True if xi lies in the facet extended by `extension` times its parametric
 /// length (segment and tri3: 1, quad4: 2).
+/// Whether the local Newton iteration of a 3-D projection has converged:
+/// its step (in facet coordinates, plus |Δg| / h for the smooth field) is
+/// below 1e-14 (1 + |ξ| + |g| / h), or below the round-off floor of the
+/// coordinates, 64 ε |x_s| / h (h the facet's size). Without the second
+/// test a point far from the origin on a small facet never converges: at
+/// 30 mm on a 0.13 mm facet the floor is about 1e-14 in ξ, the point's
+/// kinematics failed at random iterations, its force vanished for one
+/// iteration, and Newton stalled (3-D pull-out at 30k DOFs).
+inline bool projection_converged(double step, double xi0, double xi1, double g_over_h, double x_over_h) {
+  constexpr double eps = std::numeric_limits<double>::epsilon();
+  return step < 1e-14 * (1.0 + std::abs(xi0) + std::abs(xi1) + std::abs(g_over_h)) || step < 64.0 * eps * x_over_h;
+}
+
 inline bool inside_facet(int dim, int nodes_per_facet, const Vec2& xi, double extension) {
   if (!xi.allFinite()) return false;
   if (dim == 2) return xi[0] >= -extension && xi[0] <= 1.0 + extension;
@@ -280,11 +293,12 @@ PointJets<N> evaluate_facet(const PointNodes& p, int dim, int nodes_per_facet, c
     for (int k = 0; k < 4; ++k) xm0[k] = position<0>(p, k + 1, dim);
     const JetVec3<0> xs0 = position<0>(p, 0, dim);
     Xi<0> xi0 = {Jet<0>(xi_start[0]), Jet<0>(xi_start[1])};
+    const double scale = std::min((xm0[1].value() - xm0[0].value()).norm(), (xm0[2].value() - xm0[1].value()).norm());
     bool converged = false;
     for (int it = 0; it < 50 && !converged; ++it) {
       const double step = quad4_newton_step<0>(xs0, xm0.data(), xi0);
       if (!std::isfinite(step) || std::abs(xi0[0].v) > 1e3 || std::abs(xi0[1].v) > 1e3) break;
-      converged = step < 1e-14 * (1.0 + std::abs(xi0[0].v) + std::abs(xi0[1].v));
+      converged = projection_converged(step, xi0[0].v, xi0[1].v, 0.0, xs0.value().norm() / scale);
     }
     if (!converged) return r;
     r.xi = {Jet<N>(xi0[0].v), Jet<N>(xi0[1].v)};
@@ -453,11 +467,11 @@ PointJets<N> evaluate_smooth_facet(const PointNodes& p, int nodes_per_facet, con
   Jet<0> g0(dot(xs0 - facet_point<0>(3, nodes_per_facet, xm0.data(), xi0).x,
                 normalized(facet_point<0>(3, nodes_per_facet, nm0.data(), xi0).x)).v);
   bool converged = false;
-  const double scale = (xm0[1].value() - xm0[0].value()).norm();
+  const double scale = std::min((xm0[1].value() - xm0[0].value()).norm(), (xm0[2].value() - xm0[1].value()).norm());
   for (int it = 0; it < 50 && !converged; ++it) {
     const double step = smooth_facet_newton_step<0>(nodes_per_facet, xs0, xm0.data(), nm0.data(), xi0, g0);
     if (!std::isfinite(step) || std::abs(xi0[0].v) > 1e3 || std::abs(xi0[1].v) > 1e3) break;
-    converged = step < 1e-14 * (1.0 + std::abs(xi0[0].v) + std::abs(xi0[1].v) + std::abs(g0.v) / scale);
+    converged = projection_converged(step, xi0[0].v, xi0[1].v, g0.v / scale, xs0.value().norm() / scale);
   }
   if (!converged) return r;
   r.xi = {Jet<N>(xi0[0].v), Jet<N>(xi0[1].v)};

@@ -32,6 +32,9 @@ struct Jet {
 
   Jet() = default;
   Jet(double value) : v(value) {}  // NOLINT(google-explicit-constructor): constants mix freely
+  /// For results whose every entry is written next: skips the zero fill.
+  struct Uninitialised {};
+  explicit Jet(Uninitialised) : g(), h() {}
 
   /// The i-th independent variable with value `value`.
   static Jet variable(double value, int i) {
@@ -42,10 +45,11 @@ struct Jet {
 
   /// f(a) given f(a.v), f'(a.v), f''(a.v).
   static Jet chain(const Jet& a, double f, double df, double d2f) {
-    Jet r;
+    Jet r{Uninitialised{}};
     r.v = f;
     r.g = df * a.g;
-    r.h = df * a.h + d2f * (a.g * a.g.transpose());
+    r.h = df * a.h;
+    r.h.noalias() += d2f * (a.g * a.g.transpose());
     return r;
   }
 
@@ -114,11 +118,14 @@ Jet<N> operator*(double s, Jet<N> a) {
 }
 template <int N>
 Jet<N> operator*(const Jet<N>& a, const Jet<N>& b) {
-  Jet<N> r;
+  Jet<N> r{typename Jet<N>::Uninitialised{}};
   r.v = a.v * b.v;
   r.g = a.g * b.v + b.g * a.v;
-  const typename Jet<N>::Hess cross = a.g * b.g.transpose();
-  r.h = a.h * b.v + b.h * a.v + cross + cross.transpose();
+  // The two rank-1 terms as in-place updates: no N x N temporary and no
+  // transposed (strided) read, which made this the contact kernel's hot spot.
+  r.h = a.h * b.v + b.h * a.v;
+  r.h.noalias() += a.g * b.g.transpose();
+  r.h.noalias() += b.g * a.g.transpose();
   return r;
 }
 template <int N>
