@@ -278,4 +278,38 @@ TEST_F(ContactSchemes, StabilisedPairsAboveAConvexEdgeIn3D) {
   EXPECT_NEAR(k.normal[2], 1.0, 1e-12);
 }
 
+// Requirement: a 3-D projection converges wherever the point is. A warped
+// 0.1 mm facet 1.9 m from the origin, 81 slave points 1 um from it: the
+// round-off of the coordinates, about eps |x| / h = 4e-12 in facet
+// coordinates, is far above a fixed 1e-14 step test, which then never passed
+// (0 of 81 were found before the fix); the kinematics failed and the point's
+// force vanished (the stall of the 3-D pull-out at 30k DOFs,
+// docs/performance.md §11). Both schemes must find every point.
+TEST_F(ContactSchemes, ProjectionConvergesFarFromTheOriginOnASmallFacet) {
+  const double h = 1e-4;
+  const Vec3 o(0.7, -1.1, 1.3);
+  ContactScene sc;
+  sc.dim = 3;
+  sc.nodes_per_facet = 4;
+  sc.geometry = rhizo::Geometry::solid;
+  sc.add_master(o + Vec3(0, 0, 0));
+  sc.add_master(o + Vec3(h, 0, 0.05 * h));  // warped, so that Newton does not land exactly
+  sc.add_master(o + Vec3(1.1 * h, h, 0));
+  sc.add_master(o + Vec3(0, 0.9 * h, 0.02 * h));
+  sc.facets = {0, 1, 2, 3};
+  for (int i = 1; i < 10; ++i)
+    for (int j = 1; j < 10; ++j) sc.add_slave(o + Vec3(0.1 * i * h, 0.1 * j * h, 0.02 * h - 1e-6));
+  sc.build();
+  for (const std::string name : {"nts", "nts_stabilised"}) {
+    int found = 0;
+    for (int s = 0; s < 81; ++s) {
+      ContactPairing pairing;
+      scheme(name)->pair(sc.surfaces(), s, pairing);
+      ContactKinematics k;
+      if (pairing.facet >= 0 && scheme(name)->kinematics(sc.surfaces(), s, pairing, k)) ++found;
+    }
+    EXPECT_EQ(found, 81) << name;
+  }
+}
+
 }  // namespace
