@@ -33,6 +33,9 @@ boundary_conditions:
 steps:
   - {name: pull, end_time: 1, dt: 0.02, dt_max: 0.1}
 solver:
+  # No stick predictor: the interface slips from the second increment on, and
+  # the stick phase doubled the Newton iterations for the same answer (README).
+  newton: {stick_iterations: 0}
   linear: {type: auto}
 output:
   directory: out/pullout_3d
