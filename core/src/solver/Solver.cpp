@@ -69,6 +69,18 @@ bool Solver::newton(int step, double time, double dt, std::vector<double>& resid
     // problems the residual legitimately spikes after the first full step,
     // and such searches stall Newton there (Cook's membrane: 11 vs 6
     // iterations per increment). Divergence is left to the time-step cut-back.
+    //
+    // The one exception is a 2-cycle: the residual returns to where it was
+    // two iterations ago without progress. That is a semismooth Newton
+    // cycling between two branches of a piecewise law (a ring of contact
+    // points that a full step opens and the next closes again, the 3-D
+    // pull-out at 68k DOFs: 1.831e-3 / 1.875e-3 for ever). There, and only
+    // there, the step is backtracked (1, 1/2, 1/4) until the residual drops,
+    // which lands between the two branches; a run that converges never
+    // takes this path.
+    const std::size_t nr = residuals.size();
+    const bool cycling = ns.line_search && nr >= 3 && std::abs(r - residuals[nr - 3]) <= 0.05 * r &&
+                         r >= 0.5 * residuals[nr - 2];
     double alpha = 1.0, best_alpha = 1.0;
     const int n_trials = ns.line_search ? 6 : 1;
     for (int trial = 0; trial < n_trials; ++trial) {
@@ -76,6 +88,10 @@ bool Solver::newton(int step, double time, double dt, std::vector<double>& resid
       st = problem_.assemble(step, time, dt);
       best_alpha = alpha;
       const bool finite = st == Status::ok && std::isfinite(problem_.residual_norm());
+      if (finite && cycling && trial < 2 && problem_.residual_norm() >= r) {
+        alpha *= 0.5;
+        continue;
+      }
       if (finite || st == Status::not_converged) break;
       alpha *= 0.5;
     }
