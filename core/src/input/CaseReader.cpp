@@ -1177,12 +1177,13 @@ static Model read_case_impl(const std::string& path, const CaseOptions& options,
     ls.schwarz_overlap = l.integer("schwarz_overlap", 1, Range::closed(0, 10)).value();
     ls.direct_solver = l.text("direct_solver", "mumps", false, {"mumps", "klu2"}).value();
     // Direct fill grows much faster in 3-D. KLU2 (no supernodes): 0.44 s at 4k
-    // DOFs, 40 s at 28k; MUMPS: see docs/performance.md §11. So the default
-    // threshold depends on the dimension and on the direct solver.
+    // DOFs, 40 s at 28k. MUMPS with reused factors: 218k DOFs of the 3-D
+    // pull-out in 5.6 GB, where gmres + ilut stalls on the contact tangent
+    // (docs/performance.md §11). So the default depends on both.
     ls.reuse_factors = l.flag("reuse_factors", true).value();
     ls.reuse_max_iterations = l.integer("reuse_max_iterations", 20, Range::closed(1, 1000)).value();
     const bool klu2 = ls.direct_solver == "klu2";
-    ls.direct_threshold = l.integer("direct_threshold", model.mesh.dim == 3 ? (klu2 ? 5000 : 60000) : 25000,
+    ls.direct_threshold = l.integer("direct_threshold", model.mesh.dim == 3 ? (klu2 ? 5000 : 300000) : 25000,
                                     Range::at_least(0)).value();
     l.finish();
     MapReader t(file, r.get("time_step"), "solver.time_step", diag);
