@@ -72,9 +72,7 @@ struct SolverCache {
 #ifdef RHIZO_HAVE_MUMPS
   std::unique_ptr<Mumps> mumps;
   bool mumps_factors = false;               ///< mumps holds the factors of an earlier matrix
-  std::unique_ptr<Mumps> inherited;         ///< factors of another graph's matrix (inherit_factors)
   Teuchos::RCP<const Operator> factors_op;  ///< y = K_factored^-1 x, for GMRES with reused factors
-  const Mumps* factors_op_of = nullptr;     ///< the Mumps that factors_op applies
   KrylovState reuse_krylov;
 #endif
 
@@ -448,15 +446,10 @@ LinearSolveReport LinearSystem::solve(const LinearSolverSettings& settings, std:
       // an earlier K on this graph. Newton still sees the exact tangent
       // (the solve is to `tolerance`); only the factorisation is skipped.
       // If GMRES needs more than reuse_max_iterations, factorise afresh.
-      // The factors: this graph's own, else those inherited from the graph
-      // before the last contact rebuild.
-      Mumps* factors = cache.mumps_factors ? cache.mumps.get() : cache.inherited.get();
-      if (settings.reuse_factors && factors != nullptr) {
+      if (settings.reuse_factors && cache.mumps_factors) {
         const auto t0 = std::chrono::steady_clock::now();
-        if (cache.factors_op.is_null() || cache.factors_op_of != factors) {
-          cache.factors_op = Teuchos::rcp(new FactorsOperator(*factors, m.owned_map, replicate));
-          cache.factors_op_of = factors;
-        }
+        if (cache.factors_op.is_null())
+          cache.factors_op = Teuchos::rcp(new FactorsOperator(*cache.mumps, m.owned_map, replicate));
         krylov_solve(cache.reuse_krylov, "gmres", settings.tolerance, settings.reuse_max_iterations,
                      settings.reuse_max_iterations, m.matrix, m.solution, m.rhs, cache.factors_op, report);
         report.solve_seconds = seconds_since(t0);
@@ -469,11 +462,6 @@ LinearSolveReport LinearSystem::solve(const LinearSolverSettings& settings, std:
       const double gmres_seconds = report.solve_seconds;  // spent on reused factors that were not good enough
       const double residual = solve_mumps(cache.mumps, *m.matrix, *m.solution, *m.rhs, x_full, replicate, report);
       cache.mumps_factors = std::isfinite(residual);
-      if (cache.mumps_factors) {  // own factors from now on
-        cache.factors_op = Teuchos::null;
-        cache.factors_op_of = nullptr;
-        cache.inherited.reset();
-      }
       report.solve_seconds += gmres_seconds;
       report.iterations = 0;
       report.achieved_tolerance = residual;
@@ -510,27 +498,6 @@ LinearSolveReport LinearSystem::solve(const LinearSolverSettings& settings, std:
 
   m.replicate(*m.solution, x_full);
   return report;
-}
-
-void LinearSystem::inherit_factors(LinearSystem& previous) {
-#ifdef RHIZO_HAVE_MUMPS
-  Impl& m = *impl_;
-  Impl& p = *previous.impl_;
-  if (!p.solvers || p.n_global != m.n_global || p.n_owned != m.n_owned) return;
-  linalg::SolverCache& from = *p.solvers;
-  std::unique_ptr<linalg::Mumps> factors =
-      from.mumps_factors ? std::move(from.mumps) : std::move(from.inherited);
-  from.mumps_factors = false;
-  from.factors_op = Teuchos::null;
-  from.factors_op_of = nullptr;
-  if (!factors) return;
-  if (!m.solvers) m.solvers.reset(new linalg::SolverCache);
-  m.solvers->inherited = std::move(factors);
-  m.solvers->factors_op = Teuchos::null;
-  m.solvers->factors_op_of = nullptr;
-#else
-  (void)previous;
-#endif
 }
 
 }  // namespace rhizo

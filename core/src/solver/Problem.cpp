@@ -247,9 +247,7 @@ Status Problem::assemble(int step, double time, double dt) {
         ci.grow_patterns();
         ci.append_patterns(dofs);
       }
-      auto widened = std::make_unique<LinearSystem>(comm_, n_dofs(), owned_dofs_, dofs);
-      widened->inherit_factors(*system_);  // the old LU still preconditions the new matrix well
-      system_ = std::move(widened);
+      system_ = std::make_unique<LinearSystem>(comm_, n_dofs(), owned_dofs_, dofs);
       ++timings_.graph_rebuilds;
     }
     timings_.graph += seconds(t0);
