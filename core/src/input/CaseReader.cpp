@@ -1180,7 +1180,10 @@ static Model read_case_impl(const std::string& path, const CaseOptions& options,
     // DOFs, 40 s at 28k. MUMPS with reused factors: 218k DOFs of the 3-D
     // pull-out in 5.6 GB, where gmres + ilut stalls on the contact tangent
     // (docs/performance.md §11). So the default depends on both.
-    ls.reuse_factors = l.flag("reuse_factors", true).value();
+    // Reused factors pay where a factorisation is dear, in 3-D; in 2-D MUMPS
+    // refactorises faster than GMRES iterates on old factors (uniaxial_2d:
+    // 14 GMRES iterations per Newton iteration at 30 DOFs).
+    ls.reuse_factors = l.flag("reuse_factors", model.mesh.dim == 3).value();
     ls.reuse_max_iterations = l.integer("reuse_max_iterations", 20, Range::closed(1, 1000)).value();
     const bool klu2 = ls.direct_solver == "klu2";
     ls.direct_threshold = l.integer("direct_threshold", model.mesh.dim == 3 ? (klu2 ? 5000 : 300000) : 25000,
