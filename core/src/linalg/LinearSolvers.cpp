@@ -256,6 +256,17 @@ double solve_direct(DirectState& d, const Teuchos::RCP<Matrix>& a, const Teuchos
 }
 
 #ifdef RHIZO_HAVE_MUMPS
+/// Broadcasts `full` (a full-length vector, valid on rank 0: a MUMPS
+/// solution) to every rank and sets x = alpha full|owned + beta x.
+void share_from_root(std::vector<double>& full, const Map& map, Vector& x, double alpha, double beta) {
+  map.getComm()->broadcast(0, static_cast<int>(full.size() * sizeof(double)), reinterpret_cast<char*>(full.data()));
+  auto v = x.getLocalViewHost(Tpetra::Access::ReadWrite);
+  for (LO i = 0; i < static_cast<LO>(map.getNodeNumElements()); ++i) {
+    const double z = full[static_cast<std::size_t>(map.getGlobalElement(i))];
+    v(i, 0) = beta == 0.0 ? alpha * z : alpha * z + beta * v(i, 0);
+  }
+}
+
 /// MUMPS on A x = b; returns ||b - A x|| / ||b||. `replicate(v, full)`
 /// copies an owned vector into a full-length one on every rank; the
 /// solution is left in x and in x_full (every rank).
@@ -285,13 +296,7 @@ double solve_mumps(std::unique_ptr<Mumps>& mumps, const Matrix& a, Vector& x, co
   t0 = std::chrono::steady_clock::now();
   replicate(b, x_full);  // rhs on every rank; rank 0's copy becomes the solution
   mumps->solve(x_full);
-  rows->getComm()->broadcast(0, static_cast<int>(x_full.size() * sizeof(double)),
-                             reinterpret_cast<char*>(x_full.data()));
-  {
-    auto xv = x.getLocalViewHost(Tpetra::Access::OverwriteAll);
-    for (LO i = 0; i < static_cast<LO>(rows->getNodeNumElements()); ++i)
-      xv(i, 0) = x_full[static_cast<std::size_t>(rows->getGlobalElement(i))];
-  }
+  share_from_root(x_full, *rows, x, 1.0, 0.0);
   report.solve_seconds = seconds_since(t0);
   return relative_residual(a, x, b);
 }
@@ -361,14 +366,7 @@ public:
     for (std::size_t c = 0; c < x.getNumVectors(); ++c) {
       replicate_(*x.getVector(c), full_);
       mumps_.solve(full_);
-      map_->getComm()->broadcast(0, static_cast<int>(full_.size() * sizeof(double)),
-                                 reinterpret_cast<char*>(full_.data()));
-      auto yc = y.getVectorNonConst(c);
-      auto v = yc->getLocalViewHost(Tpetra::Access::ReadWrite);
-      for (LO i = 0; i < static_cast<LO>(map_->getNodeNumElements()); ++i) {
-        const double z = full_[static_cast<std::size_t>(map_->getGlobalElement(i))];
-        v(i, 0) = beta == 0.0 ? alpha * z : alpha * z + beta * v(i, 0);
-      }
+      share_from_root(full_, *map_, *y.getVectorNonConst(c), alpha, beta);
     }
   }
 
