@@ -72,6 +72,17 @@ else()
   set(RHIZO_HAVE_MUMPS OFF)
   message(STATUS "rhizo: MUMPS not found (libmumps-dev); the direct solver is KLU2")
 endif()
+# METIS (libmetis-dev) orders MUMPS's pivots by nested dissection: Debian's
+# libmumps is built without METIS or SCOTCH, and its fallback PORD needs 1.6x
+# the flops on 3-D meshes (docs/performance.md §11e).
+find_path(METIS_INCLUDE_DIR NAMES metis.h)
+find_library(METIS_LIBRARY NAMES metis)
+if(RHIZO_HAVE_MUMPS AND METIS_INCLUDE_DIR AND METIS_LIBRARY)
+  set(RHIZO_HAVE_METIS ON)
+  message(STATUS "rhizo: MUMPS pivot order by METIS (${METIS_LIBRARY})")
+else()
+  set(RHIZO_HAVE_METIS OFF)
+endif()
 
 include(cmake/RhizoPlugin.cmake)
 

@@ -6,7 +6,7 @@ packages=(
   cmake ninja-build g++ ccache pkg-config
   libeigen3-dev libyaml-cpp-dev libboost-dev libboost-filesystem-dev libhdf5-dev
   libopenmpi-dev openmpi-bin trilinos-all-dev libptscotch-dev libscotch-dev
-  libmumps-dev libopenblas0-pthread
+  libmumps-dev libopenblas0-pthread libmetis-dev
   libgmsh-dev gmsh libmuparser-dev libgtest-dev libbenchmark-dev
   python3 python3-matplotlib python3-h5py
 )

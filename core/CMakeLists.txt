@@ -36,6 +36,11 @@ if(RHIZO_HAVE_MUMPS)
   target_include_directories(rhizo_linalg SYSTEM PRIVATE ${MUMPS_INCLUDE_DIR})
   target_link_libraries(rhizo_linalg PRIVATE ${DMUMPS_LIBRARY} ${MUMPS_COMMON_LIBRARY})
 endif()
+if(RHIZO_HAVE_METIS)
+  target_compile_definitions(rhizo_linalg PRIVATE RHIZO_HAVE_METIS)
+  target_include_directories(rhizo_linalg SYSTEM PRIVATE ${METIS_INCLUDE_DIR})
+  target_link_libraries(rhizo_linalg PRIVATE ${METIS_LIBRARY})
+endif()
 
 file(GLOB RHIZO_CORE_SOURCES CONFIGURE_DEPENDS
   src/plugin/*.cpp src/mesh/*.cpp src/fem/*.cpp src/contact/*.cpp src/solver/*.cpp src/input/*.cpp

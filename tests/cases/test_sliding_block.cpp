@@ -21,8 +21,11 @@ constexpr int kPoints = 11;  // slave nodes (10 block cells on the interface)
 
 CaseResult block(const std::string& scheme, std::vector<std::string> overrides = {}) {
   overrides.push_back("interfaces.block_on_base.scheme.type=" + scheme);
+  // One output directory per test: ctest -j runs the tests of one scheme in
+  // parallel processes, which must not write the same fields.h5.
+  const std::string test = ::testing::UnitTest::GetInstance()->current_test_info()->name();
   return run_case(std::string(RHIZO_CASES_DIR) + "/sliding_block/sliding_block.yaml", overrides,
-                  std::string(RHIZO_CASE_OUT) + "/sliding_block_" + scheme);
+                  std::string(RHIZO_CASE_OUT) + "/sliding_block_" + scheme + "_" + test.substr(0, test.find('/')));
 }
 
 std::size_t row_at(const CaseResult& r, double t) {

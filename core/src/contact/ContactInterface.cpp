@@ -526,28 +526,44 @@ Status ContactInterface::evaluate(std::span<const double> u, std::span<const dou
 
 void ContactInterface::grow_patterns() {
   // A point's pattern: the nodes it couples now plus the master nodes of the
-  // facets around its master nodes (a one-facet ring). A point that slides
-  // onto a neighbouring facet then finds its DOFs in the graph already, so
-  // the graph (and the direct solver's analysis) is rebuilt when a point
-  // leaves its ring, not at each new facet (3-D pull-out: 32 -> see
-  // docs/performance.md §11). The union with the old pattern keeps a point
-  // that oscillates between two pairings from rebuilding each time; it is
-  // capped so that a point that slides far does not drag its history along.
-  constexpr std::size_t kCap = 4 * kMaxContactNodes;
-  std::vector<int> want, merged;
+  // facets within two rings of its master nodes. A point that slides onto a
+  // nearby facet then finds its DOFs in the graph already, so the graph (and
+  // the direct solver's analysis and factorisation) is rebuilt when a point
+  // leaves its rings, not at each new facet. 3-D pull-out, whole pull at
+  // n = 8 (68k DOFs): 17 rebuilds with one ring, 8 with two; 11 with two at
+  // n = 12 (218k DOFs; docs/performance.md §11e). The union with
+  // the old pattern keeps a point that oscillates between two pairings from
+  // rebuilding each time; it is capped so that a point that slides far does
+  // not drag its history along.
+  constexpr int kRings = 2;
+  constexpr std::size_t kCap = 4 * kMaxContactNodes * kRings * kRings;
+  std::vector<int> want, merged, front;
   for (int p : owned_points_) {
     std::vector<int>& pat = pattern_[static_cast<std::size_t>(p)];
     const std::vector<int>& cur = current_nodes_[static_cast<std::size_t>(p)];
     if (std::includes(pat.begin(), pat.end(), cur.begin(), cur.end())) continue;
     want = cur;
-    if (!node_facet_offsets_.empty())  // side sets (embedded interfaces have cells, no facets)
-      for (int m : current_master_[static_cast<std::size_t>(p)])
-        for (int k = node_facet_offsets_[static_cast<std::size_t>(m)];
-             k < node_facet_offsets_[static_cast<std::size_t>(m) + 1]; ++k) {
-          const int* f = master_facets_.data() + static_cast<std::ptrdiff_t>(node_facets_[static_cast<std::size_t>(k)]) *
-                                                     nodes_per_facet_;
-          for (int a = 0; a < nodes_per_facet_; ++a) want.push_back(master_nodes_[static_cast<std::size_t>(f[a])]);
-        }
+    if (!node_facet_offsets_.empty()) {  // side sets (embedded interfaces have cells, no facets)
+      front = current_master_[static_cast<std::size_t>(p)];
+      std::vector<int> seen = front;
+      for (int ring = 0; ring < kRings; ++ring) {
+        std::vector<int> next;
+        for (int m : front)
+          for (int k = node_facet_offsets_[static_cast<std::size_t>(m)];
+               k < node_facet_offsets_[static_cast<std::size_t>(m) + 1]; ++k) {
+            const int* f = master_facets_.data() + static_cast<std::ptrdiff_t>(node_facets_[static_cast<std::size_t>(k)]) *
+                                                       nodes_per_facet_;
+            for (int a = 0; a < nodes_per_facet_; ++a) {
+              want.push_back(master_nodes_[static_cast<std::size_t>(f[a])]);
+              if (std::find(seen.begin(), seen.end(), f[a]) == seen.end()) {
+                seen.push_back(f[a]);
+                next.push_back(f[a]);
+              }
+            }
+          }
+        front.swap(next);
+      }
+    }
     std::sort(want.begin(), want.end());
     want.erase(std::unique(want.begin(), want.end()), want.end());
     merged.clear();

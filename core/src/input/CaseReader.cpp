@@ -1162,6 +1162,12 @@ static Model read_case_impl(const std::string& path, const CaseOptions& options,
     model.newton.line_search = n.flag("line_search", true).value();
     model.newton.displacement_tolerance = n.real("displacement_tolerance", 1e-10, Range::open(0, 1)).value();
     model.newton.stick_iterations = n.integer("stick_iterations", 8, Range::closed(0, 1000)).value();
+    // In 3-D the solves are iterative (GMRES on reused factors, or Krylov):
+    // an inexact Newton halves their cost (3-D pull-out at 68k DOFs: 178 s ->
+    // 97 s, docs/performance.md §11e). In 2-D they are direct, and exact.
+    model.newton.forcing =
+        n.text("forcing", model.mesh.dim == 3 ? "eisenstat_walker" : "fixed", false, {"fixed", "eisenstat_walker"})
+            .value();
     n.finish();
     MapReader l(file, r.get("linear"), "solver.linear", diag);
     LinearSolverSettings& ls = model.linear;

@@ -72,6 +72,9 @@ struct SolverCache {
 #ifdef RHIZO_HAVE_MUMPS
   std::unique_ptr<Mumps> mumps;
   bool mumps_factors = false;               ///< mumps holds the factors of an earlier matrix
+  double cycle_seconds = 0.0;               ///< since the last factorisation, that one included
+  int cycle_solves = 0;                     ///< solves since the last factorisation, that one included
+  bool refactorise_next = false;            ///< the reused factors no longer pay (see solve())
   Teuchos::RCP<const Operator> factors_op;  ///< y = K_factored^-1 x, for GMRES with reused factors
   KrylovState reuse_krylov;
 #endif
@@ -444,7 +447,13 @@ LinearSolveReport LinearSystem::solve(const LinearSolverSettings& settings, std:
       // an earlier K on this graph. Newton still sees the exact tangent
       // (the solve is to `tolerance`); only the factorisation is skipped.
       // If GMRES needs more than reuse_max_iterations, factorise afresh.
-      if (settings.reuse_factors && cache.mumps_factors) {
+      // Each solve on older factors takes more GMRES iterations; a fresh LU
+      // costs one factorisation. The next solve refactorises once a reused
+      // solve costs more than the mean cost per solve since the last
+      // factorisation (that one included): past that point, the mean only
+      // grows (the replacement rule of renewal theory, e.g. Barlow & Proschan,
+      // "Mathematical Theory of Reliability", 1965, ch. 4).
+      if (settings.reuse_factors && cache.mumps_factors && !cache.refactorise_next) {
         const auto t0 = std::chrono::steady_clock::now();
         if (cache.factors_op.is_null())
           cache.factors_op = Teuchos::rcp(new FactorsOperator(*cache.mumps, m.owned_map, replicate));
@@ -453,6 +462,9 @@ LinearSolveReport LinearSystem::solve(const LinearSolverSettings& settings, std:
         report.solve_seconds = seconds_since(t0);
         if (report.converged) {
           report.method = "mumps(reused)+gmres";
+          cache.cycle_seconds += report.solve_seconds;
+          ++cache.cycle_solves;
+          cache.refactorise_next = report.solve_seconds > cache.cycle_seconds / cache.cycle_solves;
           m.replicate(*m.solution, x_full);
           return report;
         }
@@ -460,6 +472,9 @@ LinearSolveReport LinearSystem::solve(const LinearSolverSettings& settings, std:
       const double gmres_seconds = report.solve_seconds;  // spent on reused factors that were not good enough
       const double residual = solve_mumps(cache.mumps, *m.matrix, *m.solution, *m.rhs, x_full, replicate, report);
       cache.mumps_factors = std::isfinite(residual);
+      cache.cycle_seconds = report.setup_seconds + report.solve_seconds;
+      cache.cycle_solves = 1;
+      cache.refactorise_next = false;
       report.solve_seconds += gmres_seconds;
       report.iterations = 0;
       report.achieved_tolerance = residual;

@@ -8,7 +8,10 @@
 // pattern is fixed for the life of the object (LinearSystem's graph does not
 // change), so the analysis (ordering, symbolic factorisation) runs once and
 // each factorise() is numeric only. The right-hand side and the solution are
-// centralised on rank 0 (ICNTL(20) = ICNTL(21) = 0).
+// centralised on rank 0 (ICNTL(20) = ICNTL(21) = 0). With METIS the pivot
+// order is METIS's nested dissection (Debian's MUMPS has no METIS or SCOTCH
+// built in and would use PORD), and the real workspace S is reused between
+// factorisations (WK_USER) instead of being allocated and faulted in anew.
 #pragma once
 
 #include <memory>
@@ -40,6 +43,8 @@ private:
   struct State;
   std::unique_ptr<State> s_;
   void run(int job, const std::string& what);
+  /// Points MUMPS at the shared workspace, at least `growth` x INFO(8).
+  void attach_workspace(double growth);
 };
 
 }  // namespace rhizo::linalg

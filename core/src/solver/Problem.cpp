@@ -387,7 +387,7 @@ Status Problem::assemble(int step, double time, double dt) {
   return status;
 }
 
-LinearSolveReport Problem::solve(std::vector<double>& du) {
+LinearSolveReport Problem::solve(std::vector<double>& du, double forcing) {
   // The system holds K and R; the Newton correction is du = -K^-1 R.
   // A solver that throws (Belos on a NaN residual or negative curvature,
   // Ifpack2 on zero pivots) reports a failed solve, so Newton cuts back
@@ -403,12 +403,14 @@ LinearSolveReport Problem::solve(std::vector<double>& du) {
     }
     return r;
   };
-  LinearSolveReport report = attempt(model_.linear);
+  LinearSolverSettings settings = model_.linear;
+  settings.tolerance = std::max(settings.tolerance, forcing);
+  LinearSolveReport report = attempt(settings);
   timings_.linear_setup += report.setup_seconds;
   timings_.linear_solve += report.solve_seconds;
   ++timings_.linear_solves;
   if (!report.converged && model_.linear.type == "auto" && report.method != "klu2" && report.method != "mumps") {
-    LinearSolverSettings direct = model_.linear;
+    LinearSolverSettings direct = settings;
     direct.type = "direct";
     report = attempt(direct);
     timings_.linear_setup += report.setup_seconds;

@@ -14,6 +14,34 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
+/// Relative tolerance for the linear solve of Newton iteration `it` at
+/// residual `r` (`residuals` holds r_0 .. r_{it-1} = r); 0 = the fixed
+/// tolerance. Eisenstat & Walker (1996), "Choosing the forcing terms in an
+/// inexact Newton method", SIAM J. Sci. Comput. 17:16-32, choice 2 with
+/// gamma = 0.9, alpha = 2:
+///   eta_k = gamma (r_k / r_{k-1})^alpha,
+/// safeguarded by eta_k >= gamma eta_{k-1}^alpha when that exceeds 0.1
+/// (their eq. 2.6), and capped at eta_max = 0.1. A first iteration takes
+/// eta_max. The floor 0.1 target / r_k stops the solve from being more exact
+/// than the Newton test `target` can use (Kelley 1995, "Iterative Methods
+/// for Linear and Nonlinear Equations", §6.3). Near the solution eta_k ~ r_k,
+/// so Newton keeps its quadratic rate; far from it, the Krylov solver stops
+/// after the few iterations that the next Newton step can use.
+double forcing_term(int it, double r, const std::vector<double>& residuals, double eta_prev, double target,
+                    bool eisenstat_walker) {
+  if (!eisenstat_walker) return 0.0;
+  constexpr double kGamma = 0.9, kEtaMax = 0.1;
+  double eta = kEtaMax;
+  if (it > 1 && residuals.size() >= 2) {
+    const double ratio = r / residuals[residuals.size() - 2];
+    eta = kGamma * ratio * ratio;
+    const double safeguard = kGamma * eta_prev * eta_prev;
+    if (safeguard > 0.1) eta = std::max(eta, safeguard);
+  }
+  eta = std::min(eta, kEtaMax);
+  return std::max(eta, 0.1 * target / r);
+}
+
 }  // namespace
 
 Solver::Solver(Problem& problem, const Communicator& comm, bool verbose)
@@ -47,13 +75,15 @@ bool Solver::newton(int step, double time, double dt, std::vector<double>& resid
   force_scale_ = std::max(force_scale_, r);
   const double r0 = force_scale_;
   std::vector<double> du, u_prev;
+  double eta = 0.0;  // forcing term of the last linear solve (0: the fixed tolerance)
   for (int it = 1; it <= max_iterations; ++it) {
     if (!std::isfinite(r)) {
       why = "non-finite residual";
       return false;
     }
     if (r <= ns.absolute_tolerance || (it > 1 && r <= ns.relative_tolerance * r0)) return true;
-    const LinearSolveReport lr = problem_.solve(du);
+    eta = forcing_term(it, r, residuals, eta, ns.relative_tolerance * r0, ns.forcing == "eisenstat_walker");
+    const LinearSolveReport lr = problem_.solve(du, eta);
     linear_iterations_ += lr.iterations;
     if (!lr.converged) {
       why = "linear solver (" + lr.method + ") did not converge";

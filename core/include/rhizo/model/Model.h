@@ -169,6 +169,11 @@ struct NewtonSettings {
   /// Iteration budget of the stick phase of the two-phase contact iteration
   /// (design §4); past it, the slip phase starts from the start of the increment.
   int stick_iterations = 8;
+  /// Relative tolerance of the iterative linear solves (Krylov, and GMRES on
+  /// reused factors): `fixed` = solver.linear.tolerance at every iteration;
+  /// `eisenstat_walker` = the forcing term of Eisenstat & Walker (1996),
+  /// loose far from the solution, tight near it (Solver::newton).
+  std::string forcing = "fixed";
 };
 
 struct TimeStepSettings {

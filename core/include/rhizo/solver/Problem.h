@@ -76,8 +76,9 @@ public:
   /// Residual norm over the free DOFs after assemble() (collective).
   double residual_norm() const { return system_->rhs_norm(); }
 
-  /// Solves K du = -R and returns du (replicated).
-  LinearSolveReport solve(std::vector<double>& du);
+  /// Solves K du = -R and returns du (replicated). `forcing` > 0 loosens the
+  /// relative tolerance of an iterative solve to max(forcing, tolerance).
+  LinearSolveReport solve(std::vector<double>& du, double forcing = 0.0);
 
   /// Accepts the trial state (after a converged increment).
   void commit();
