@@ -55,8 +55,9 @@ TEST(NeoHookeanCase, PlaneStrainUniaxialTension) {
   }
 }
 
-TEST(NeoHookeanCase, ThreeDimensionalUniaxialTension) {
-  const CaseResult r = run_case(input("uniaxial_3d.yaml"), {}, out("uniaxial_3d"));
+/// uniaxial_3d.yaml (a 2 x 1 x 1 block stretched by 1.0 t) against the 3-D
+/// uniaxial closed form: force, lateral displacement and sigma_xx.
+void expect_uniaxial_3d(const CaseResult& r) {
   ASSERT_EQ(r.report.status, RunStatus::completed) << r.report.message;
   for (std::size_t k = 0; k < r.history.size(); ++k) {
     const double l = 1.0 + r.times[k] / 2.0;
@@ -68,6 +69,29 @@ TEST(NeoHookeanCase, ThreeDimensionalUniaxialTension) {
     EXPECT_NEAR(r.history[k][1], a - 1.0, 1e-10);
     EXPECT_NEAR(r.history[k][2], sxx, 1e-9 * sxx);
   }
+}
+
+TEST(NeoHookeanCase, ThreeDimensionalUniaxialTension) {
+  expect_uniaxial_3d(run_case(input("uniaxial_3d.yaml"), {}, out("uniaxial_3d")));
+}
+
+/// The inexact Newton (solver.newton.forcing: eisenstat_walker, Eisenstat &
+/// Walker 1996) with GMRES + ILUT: the same closed-form answer as solves to
+/// 1e-10, in fewer Krylov iterations (loose solves far from the solution).
+TEST(NeoHookeanCase, InexactNewtonKeepsTheClosedFormInFewerKrylovIterations) {
+  const std::vector<std::string> krylov = {"mesh.generate.0.cells=[8, 4, 4]", "solver.linear.type=gmres",
+                                           "solver.linear.ilut_fill=1", "solver.linear.ilut_drop=1e-2"};
+  auto with = [&](const std::string& forcing) {
+    auto o = krylov;
+    o.push_back("solver.newton.forcing=" + forcing);
+    return run_case(input("uniaxial_3d.yaml"), o, out(("uniaxial_3d_" + forcing).c_str()));
+  };
+  const CaseResult fixed = with("fixed"), inexact = with("eisenstat_walker");
+  expect_uniaxial_3d(fixed);
+  expect_uniaxial_3d(inexact);
+  // Measured: 454 -> 138 GMRES iterations, for 22 -> 31 Newton iterations
+  // (25 % stretch per increment: far from the solution for several iterations).
+  EXPECT_LT(inexact.report.linear_iterations, fixed.report.linear_iterations);
 }
 
 TEST(NeoHookeanCase, SimpleShear) {
