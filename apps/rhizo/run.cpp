@@ -6,10 +6,12 @@
 // 4. write summary.json, whatever the outcome (exit 0 or 1).
 #include <cstdio>
 #include <iostream>
+#include <vector>
 
 #include "Commands.h"
 #include "rhizo/common/Communicator.h"
 #include "rhizo/input/CaseReader.h"
+#include "rhizo/input/Diagnostics.h"
 #include "rhizo/output/RunOutput.h"
 #include "rhizo/sdk/Parameters.h"
 #include "rhizo/solver/Solver.h"
@@ -52,7 +54,13 @@ bool parse_case_args(const Communicator& comm, const Args& args, const char* usa
     } else if (!a.empty() && a[0] != '-' && file.empty()) {
       file = a;
     } else {
-      if (comm.is_root()) std::fprintf(stderr, "rhizo: unexpected argument '%s'\n%s", a.c_str(), usage);
+      if (comm.is_root()) {
+        const std::vector<std::string> options = {"--set", "--out", "--verbose", "--help"};
+        std::string hint = a.rfind("--", 0) == 0 ? did_you_mean(a, options) : "";
+        for (const std::string& o : options)  // --output, --verb: a long or short form of one option
+          if (hint.empty() && a.size() > 2 && (a.rfind(o, 0) == 0 || o.rfind(a, 0) == 0)) hint = " (did you mean '" + o + "'?)";
+        std::fprintf(stderr, "rhizo: unexpected argument '%s'%s\n%s", a.c_str(), hint.c_str(), usage);
+      }
       file.clear();
       return false;
     }

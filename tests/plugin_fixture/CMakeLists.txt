@@ -51,8 +51,14 @@ if(TARGET rhizo)
     COMMAND sh ${check} 0 "usage: rhizo describe NAME" $<TARGET_FILE:rhizo> describe --help)
   add_test(NAME cli.plugins_help
     COMMAND sh ${check} 0 "usage: rhizo plugins" $<TARGET_FILE:rhizo> plugins --help)
+  add_test(NAME cli.run_unknown_option_suggests
+    COMMAND sh ${check} 2 "unexpected argument '--output' \\(did you mean '--out'\\?\\)"
+            $<TARGET_FILE:rhizo> run case.yaml --output dir)
+  add_test(NAME cli.run_misspelt_option_suggests
+    COMMAND sh ${check} 2 "unexpected argument '--verbos' \\(did you mean '--verbose'\\?\\)"
+            $<TARGET_FILE:rhizo> run case.yaml --verbos)
   set_tests_properties(cli.plugins_lists_fixtures cli.plugins_warns_about_bad_abi
     cli.describe_prints_parameter_table cli.describe_unknown_name_suggests cli.describe_markdown
-    cli.describe_help cli.plugins_help
+    cli.describe_help cli.plugins_help cli.run_unknown_option_suggests cli.run_misspelt_option_suggests
     PROPERTIES LABELS unit)
 endif()
