@@ -198,6 +198,29 @@ TEST(LinearSystem, ReusedMumpsFactorsSolveALaterMatrix) {
   EXPECT_TRUE(r.converged);
   EXPECT_LT(r.achieved_tolerance, 1e-12);
 }
+
+// Requirement: a system on a wider graph (contact coupled new DOFs) takes over
+// the factors of the previous system and solves by GMRES on them: no analysis
+// or factorisation until GMRES needs one, and the solution is still exact.
+TEST(LinearSystem, WidenedGraphInheritsTheFactors) {
+  const Communicator comm;
+  const Laplace1D p(comm, 40);
+  LinearSolverSettings s = settings("direct", "none");
+  LinearSystem narrow(comm, p.n_dofs(), p.owned, p.elements);
+  std::vector<double> u;
+  assemble_scaled(narrow, p, [](long long) { return 1.0; });
+  EXPECT_EQ(narrow.solve(s, u).method, "mumps");
+
+  std::vector<std::vector<long long>> wider = p.elements;
+  if (comm.is_root()) wider.push_back({1, 5});  // an extra coupling in the graph, zero in the matrix
+  LinearSystem widened(comm, p.n_dofs(), p.owned, wider);
+  widened.inherit_factors(narrow);
+  assemble_scaled(widened, p, [](long long) { return 1.05; });
+  const LinearSolveReport r = widened.solve(s, u);
+  EXPECT_EQ(r.method, "mumps(reused)+gmres");
+  EXPECT_TRUE(r.converged);
+  EXPECT_LT(p.max_error(u, 1.0 / 1.05), 1e-10);
+}
 #endif
 
 // Requirement: dense_matrix() is the assembled global matrix; apply_dirichlet

@@ -72,10 +72,12 @@ struct SolverCache {
 #ifdef RHIZO_HAVE_MUMPS
   std::unique_ptr<Mumps> mumps;
   bool mumps_factors = false;               ///< mumps holds the factors of an earlier matrix
+  std::unique_ptr<Mumps> inherited;         ///< factors of the previous graph's matrix (inherit_factors)
   double cycle_seconds = 0.0;               ///< since the last factorisation, that one included
   int cycle_solves = 0;                     ///< solves since the last factorisation, that one included
   bool refactorise_next = false;            ///< the reused factors no longer pay (see solve())
   Teuchos::RCP<const Operator> factors_op;  ///< y = K_factored^-1 x, for GMRES with reused factors
+  const Mumps* factors_op_of = nullptr;     ///< the Mumps that factors_op applies
   KrylovState reuse_krylov;
 #endif
 
@@ -453,10 +455,15 @@ LinearSolveReport LinearSystem::solve(const LinearSolverSettings& settings, std:
       // factorisation (that one included): past that point, the mean only
       // grows (the replacement rule of renewal theory, e.g. Barlow & Proschan,
       // "Mathematical Theory of Reliability", 1965, ch. 4).
-      if (settings.reuse_factors && cache.mumps_factors && !cache.refactorise_next) {
+      // The factors: this graph's own, else those inherited from the graph
+      // before the last contact rebuild (the new couplings are a few rows).
+      Mumps* factors = cache.mumps_factors ? cache.mumps.get() : cache.inherited.get();
+      if (settings.reuse_factors && factors != nullptr && !cache.refactorise_next) {
         const auto t0 = std::chrono::steady_clock::now();
-        if (cache.factors_op.is_null())
-          cache.factors_op = Teuchos::rcp(new FactorsOperator(*cache.mumps, m.owned_map, replicate));
+        if (cache.factors_op.is_null() || cache.factors_op_of != factors) {
+          cache.factors_op = Teuchos::rcp(new FactorsOperator(*factors, m.owned_map, replicate));
+          cache.factors_op_of = factors;
+        }
         krylov_solve(cache.reuse_krylov, "gmres", settings.tolerance, settings.reuse_max_iterations,
                      settings.reuse_max_iterations, m.matrix, m.solution, m.rhs, cache.factors_op, report);
         report.solve_seconds = seconds_since(t0);
@@ -470,6 +477,11 @@ LinearSolveReport LinearSystem::solve(const LinearSolverSettings& settings, std:
         }
       }
       const double gmres_seconds = report.solve_seconds;  // spent on reused factors that were not good enough
+      if (cache.inherited) {  // own factors from now on; frees the workspace for them
+        cache.factors_op = Teuchos::null;
+        cache.factors_op_of = nullptr;
+        cache.inherited.reset();
+      }
       const double residual = solve_mumps(cache.mumps, *m.matrix, *m.solution, *m.rhs, x_full, replicate, report);
       cache.mumps_factors = std::isfinite(residual);
       cache.cycle_seconds = report.setup_seconds + report.solve_seconds;
@@ -511,6 +523,31 @@ LinearSolveReport LinearSystem::solve(const LinearSolverSettings& settings, std:
 
   m.replicate(*m.solution, x_full);
   return report;
+}
+
+void LinearSystem::inherit_factors(LinearSystem& previous) {
+#ifdef RHIZO_HAVE_MUMPS
+  Impl& m = *impl_;
+  Impl& p = *previous.impl_;
+  if (!p.solvers || p.n_global != m.n_global || p.n_owned != m.n_owned) return;
+  linalg::SolverCache& from = *p.solvers;
+  std::unique_ptr<linalg::Mumps> factors = from.mumps_factors ? std::move(from.mumps) : std::move(from.inherited);
+  from.mumps_factors = false;
+  from.factors_op = Teuchos::null;
+  from.factors_op_of = nullptr;
+  if (!factors) return;
+  if (!m.solvers) m.solvers.reset(new linalg::SolverCache);
+  linalg::SolverCache& to = *m.solvers;
+  to.inherited = std::move(factors);
+  to.factors_op = Teuchos::null;
+  to.factors_op_of = nullptr;
+  // The renewal rule's cycle goes on: the factors are the same.
+  to.cycle_seconds = from.cycle_seconds;
+  to.cycle_solves = from.cycle_solves;
+  to.refactorise_next = from.refactorise_next;
+#else
+  (void)previous;
+#endif
 }
 
 }  // namespace rhizo

@@ -247,7 +247,9 @@ Status Problem::assemble(int step, double time, double dt) {
         ci.grow_patterns();
         ci.append_patterns(dofs);
       }
-      system_ = std::make_unique<LinearSystem>(comm_, n_dofs(), owned_dofs_, dofs);
+      auto widened = std::make_unique<LinearSystem>(comm_, n_dofs(), owned_dofs_, dofs);
+      widened->inherit_factors(*system_);  // the old LU preconditions the new matrix (GMRES)
+      system_ = std::move(widened);
       ++timings_.graph_rebuilds;
     }
     timings_.graph += seconds(t0);

@@ -97,6 +97,13 @@ public:
   long long n_global() const;
   std::size_t n_owned() const;
 
+  /// Takes over the direct solver's last factors from `previous`, a system of
+  /// the same DOFs on another graph (contact widened it), as the
+  /// preconditioner of this system's reused-factor solves (reuse_factors),
+  /// until this system factorises its own matrix. Saves the analysis and the
+  /// factorisation at each graph rebuild. `previous` keeps no factors.
+  void inherit_factors(LinearSystem& previous);
+
   /// Row-major dense copy of the global matrix on every rank. Only for tests
   /// on small systems.
   std::vector<double> dense_matrix() const;
