@@ -64,8 +64,9 @@ endforeach()
 # Without it the direct solver is KLU2.
 find_path(MUMPS_INCLUDE_DIR NAMES dmumps_c.h)
 find_library(DMUMPS_LIBRARY NAMES dmumps)
+find_library(SMUMPS_LIBRARY NAMES smumps)  # single precision: factors that precondition GMRES
 find_library(MUMPS_COMMON_LIBRARY NAMES mumps_common)
-if(MUMPS_INCLUDE_DIR AND DMUMPS_LIBRARY AND MUMPS_COMMON_LIBRARY)
+if(MUMPS_INCLUDE_DIR AND DMUMPS_LIBRARY AND SMUMPS_LIBRARY AND MUMPS_COMMON_LIBRARY)
   set(RHIZO_HAVE_MUMPS ON)
   message(STATUS "rhizo: direct solver MUMPS (${DMUMPS_LIBRARY})")
 else()

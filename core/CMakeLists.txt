@@ -34,7 +34,7 @@ target_link_libraries(rhizo_linalg PUBLIC MPI::MPI_CXX PRIVATE
 if(RHIZO_HAVE_MUMPS)
   target_compile_definitions(rhizo_linalg PRIVATE RHIZO_HAVE_MUMPS)
   target_include_directories(rhizo_linalg SYSTEM PRIVATE ${MUMPS_INCLUDE_DIR})
-  target_link_libraries(rhizo_linalg PRIVATE ${DMUMPS_LIBRARY} ${MUMPS_COMMON_LIBRARY})
+  target_link_libraries(rhizo_linalg PRIVATE ${DMUMPS_LIBRARY} ${SMUMPS_LIBRARY} ${MUMPS_COMMON_LIBRARY})
 endif()
 if(RHIZO_HAVE_METIS)
   target_compile_definitions(rhizo_linalg PRIVATE RHIZO_HAVE_METIS)

@@ -199,6 +199,64 @@ TEST(LinearSystem, ReusedMumpsFactorsSolveALaterMatrix) {
   EXPECT_LT(r.achieved_tolerance, 1e-12);
 }
 
+// Requirement: with a block low-rank tolerance the LU is approximate, so even
+// a fresh factorisation solves by GMRES preconditioned with it, and the
+// solution is still the closed form to the full tolerance, both on fresh and
+// on reused factors.
+TEST(LinearSystem, BlockLowRankFactorsPreconditionGmresToTheClosedForm) {
+  const Communicator comm;
+  const Laplace1D p(comm, 400);
+  LinearSystem system(comm, p.n_dofs(), p.owned, p.elements);
+  LinearSolverSettings s = settings("direct", "none");
+  s.reuse_factors = true;
+  s.blr_tolerance = 1e-4;
+  std::vector<double> u;
+
+  assemble_scaled(system, p, [](long long) { return 1.0; });
+  LinearSolveReport r = system.solve(s, u);
+  EXPECT_EQ(r.method, "mumps(blr)+gmres");
+  EXPECT_TRUE(r.converged);
+  EXPECT_GE(r.iterations, 1);
+  EXPECT_LT(p.max_error(u), 1e-10);
+
+  assemble_scaled(system, p, [](long long) { return 1.05; });
+  r = system.solve(s, u);
+  EXPECT_EQ(r.method, "mumps(reused)+gmres");
+  EXPECT_TRUE(r.converged);
+  EXPECT_LT(p.max_error(u, 1.0 / 1.05), 1e-10);
+}
+
+// Requirement: single-precision factors precondition GMRES in double, so the
+// solution reaches the closed form far below float's 6e-8 rounding; and
+// when GMRES on fresh approximate factors cannot reach the tolerance within
+// reuse_max_iterations, the matrix is factorised exactly (double) instead.
+TEST(LinearSystem, SinglePrecisionFactorsRefineToDoubleOrFallBackToExact) {
+  const Communicator comm;
+  const Laplace1D p(comm, 400);
+  LinearSolverSettings s = settings("direct", "none");
+  s.reuse_factors = true;
+  s.factor_precision = "single";
+  std::vector<double> u;
+  {
+    LinearSystem system(comm, p.n_dofs(), p.owned, p.elements);
+    assemble_scaled(system, p, [](long long) { return 1.0; });
+    const LinearSolveReport r = system.solve(s, u);
+    EXPECT_EQ(r.method, "mumps(single)+gmres");
+    EXPECT_TRUE(r.converged);
+    EXPECT_GE(r.iterations, 2);  // float factors alone are not the solution
+    EXPECT_LT(p.max_error(u), 1e-10);
+  }
+  s.tolerance = 1e-14;
+  s.reuse_max_iterations = 1;  // one iteration on float factors cannot reach 1e-14
+  LinearSystem system(comm, p.n_dofs(), p.owned, p.elements);
+  assemble_scaled(system, p, [](long long) { return 1.0; });
+  const LinearSolveReport r = system.solve(s, u);
+  EXPECT_EQ(r.method, "mumps");  // a direct solve on exact factors
+  EXPECT_EQ(r.iterations, 0);
+  EXPECT_TRUE(r.converged);
+  EXPECT_LT(p.max_error(u), 1e-10);
+}
+
 // Requirement: a system on a wider graph (contact coupled new DOFs) takes over
 // the factors of the previous system and solves by GMRES on them: no analysis
 // or factorisation until GMRES needs one, and the solution is still exact.

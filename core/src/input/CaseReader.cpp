@@ -1191,6 +1191,13 @@ static Model read_case_impl(const std::string& path, const CaseOptions& options,
     // 14 GMRES iterations per Newton iteration at 30 DOFs).
     ls.reuse_factors = l.flag("reuse_factors", model.mesh.dim == 3).value();
     ls.reuse_max_iterations = l.integer("reuse_max_iterations", 20, Range::closed(1, 1000)).value();
+    // Single-precision factors precondition the same GMRES: at 218k DOFs of
+    // the 3-D pull-out, factorisation 121 -> 61 s and GMRES 94 -> 60 s on 2
+    // ranks, same answer (docs/performance.md §11g). In 2-D, where the LU
+    // solves directly (no reuse_factors), exact factors skip GMRES.
+    ls.factor_precision =
+        l.text("factor_precision", ls.reuse_factors ? "single" : "double", false, {"double", "single"}).value();
+    ls.blr_tolerance = l.real("blr_tolerance", 0.0, Range::closed(0.0, 0.1)).value();
     const bool klu2 = ls.direct_solver == "klu2";
     ls.direct_threshold = l.integer("direct_threshold", model.mesh.dim == 3 ? (klu2 ? 5000 : 300000) : 25000,
                                     Range::at_least(0)).value();

@@ -76,6 +76,7 @@ struct SolverCache {
   double cycle_seconds = 0.0;               ///< since the last factorisation, that one included
   int cycle_solves = 0;                     ///< solves since the last factorisation, that one included
   bool refactorise_next = false;            ///< the reused factors no longer pay (see solve())
+  bool exact_factors_only = false;          ///< approximate factors failed on this graph: exact from now on
   Teuchos::RCP<const Operator> factors_op;  ///< y = K_factored^-1 x, for GMRES with reused factors
   const Mumps* factors_op_of = nullptr;     ///< the Mumps that factors_op applies
   KrylovState reuse_krylov;
@@ -272,16 +273,15 @@ void share_from_root(std::vector<double>& full, const Map& map, Vector& x, doubl
   }
 }
 
-/// MUMPS on A x = b; returns ||b - A x|| / ||b||. `replicate(v, full)`
-/// copies an owned vector into a full-length one on every rank; the
-/// solution is left in x and in x_full (every rank).
-template <class Replicate>
-double solve_mumps(std::unique_ptr<Mumps>& mumps, const Matrix& a, Vector& x, const Vector& b,
-                   std::vector<double>& x_full, const Replicate& replicate, LinearSolveReport& report) {
-  auto t0 = std::chrono::steady_clock::now();
+/// Factorises `a` with MUMPS, creating the solver on the first call for this
+/// graph (the entries' 1-based global indices, then the analysis). Returns
+/// false if `a` is singular; sets report.setup_seconds.
+bool factorise_mumps(std::unique_ptr<Mumps>& mumps, const Matrix& a, const MumpsOptions& options,
+                     LinearSolveReport& report) {
+  const auto t0 = std::chrono::steady_clock::now();
   const auto local = a.getLocalMatrixHost();
-  const auto rows = a.getRowMap();
-  if (!mumps) {  // the entries' global (1-based) indices, once per graph
+  if (!mumps) {
+    const auto rows = a.getRowMap();
     const auto cols = a.getColMap();
     std::vector<int> ri, ci;
     ri.reserve(local.nnz());
@@ -294,14 +294,23 @@ double solve_mumps(std::unique_ptr<Mumps>& mumps, const Matrix& a, Vector& x, co
     const auto* mpi = dynamic_cast<const Teuchos::MpiComm<int>*>(rows->getComm().get());
     if (mpi == nullptr) throw std::logic_error("rhizo::LinearSystem: MUMPS needs an MPI communicator");
     mumps = std::make_unique<Mumps>(*mpi->getRawMpiComm(), static_cast<long long>(rows->getGlobalNumElements()),
-                                    std::move(ri), std::move(ci));
+                                    std::move(ri), std::move(ci), options);
   }
-  if (!mumps->factorise(local.values.data())) return std::numeric_limits<double>::infinity();
+  const bool regular = mumps->factorise(local.values.data());
   report.setup_seconds = seconds_since(t0);
-  t0 = std::chrono::steady_clock::now();
+  return regular;
+}
+
+/// x = A^-1 b with the factors in `mumps`; returns ||b - A x|| / ||b||.
+/// `replicate(v, full)` copies an owned vector into a full-length one on
+/// every rank; the solution is left in x and in x_full (every rank).
+template <class Replicate>
+double solve_mumps(Mumps& mumps, const Matrix& a, Vector& x, const Vector& b, std::vector<double>& x_full,
+                   const Replicate& replicate, LinearSolveReport& report) {
+  const auto t0 = std::chrono::steady_clock::now();
   replicate(b, x_full);  // rhs on every rank; rank 0's copy becomes the solution
-  mumps->solve(x_full);
-  share_from_root(x_full, *rows, x, 1.0, 0.0);
+  mumps.solve(x_full);
+  share_from_root(x_full, *a.getRowMap(), x, 1.0, 0.0);
   report.solve_seconds = seconds_since(t0);
   return relative_residual(a, x, b);
 }
@@ -313,7 +322,7 @@ double solve_mumps(std::unique_ptr<Mumps>& mumps, const Matrix& a, Vector& x, co
 /// Fills report.iterations, achieved_tolerance and converged.
 void krylov_solve(KrylovState& k, const std::string& type, double tolerance, int max_iterations, int restart,
                   const Teuchos::RCP<Matrix>& a, const Teuchos::RCP<Vector>& x, const Teuchos::RCP<Vector>& b,
-                  const Teuchos::RCP<const Operator>& prec, LinearSolveReport& report) {
+                  const Teuchos::RCP<const Operator>& prec, LinearSolveReport& report, bool flexible = false) {
   auto belos = Teuchos::rcp(new Teuchos::ParameterList);
   belos->set("Convergence Tolerance", tolerance);
   belos->set("Maximum Iterations", max_iterations);
@@ -323,13 +332,14 @@ void krylov_solve(KrylovState& k, const std::string& type, double tolerance, int
     belos->set("Num Blocks", blocks);
     belos->set("Maximum Restarts", max_iterations / blocks + 1);
     belos->set("Explicit Residual Scaling", "Norm of Initial Residual");
+    if (flexible) belos->set("Flexible Gmres", true);
   }
   const std::string key = type + "\n" + describe(*belos);
   belos->set("Verbosity", Belos::Errors + Belos::Warnings);
   belos->set("Output Stream", Teuchos::rcpFromRef(std::cerr));  // warnings (rank 0) stay off stdout
   if (k.solver.is_null() || key != k.key) {
     Belos::SolverFactory<Scalar, MultiVector, Operator> factory;
-    k.solver = factory.create(type == "gmres" ? "GMRES" : "CG", belos);
+    k.solver = factory.create(type == "gmres" ? (flexible ? "Block GMRES" : "GMRES") : "CG", belos);
     k.key = key;
   }
   if (k.problem.is_null()) k.problem = Teuchos::rcp(new Problem(a, x, b));
@@ -457,16 +467,25 @@ LinearSolveReport LinearSystem::solve(const LinearSolverSettings& settings, std:
       // "Mathematical Theory of Reliability", 1965, ch. 4).
       // The factors: this graph's own, else those inherited from the graph
       // before the last contact rebuild (the new couplings are a few rows).
+      // GMRES right-preconditioned by `factors`, to `tolerance`.
+      const auto gmres_on = [&](Mumps& factors) {
+        const auto t0 = std::chrono::steady_clock::now();
+        if (cache.factors_op.is_null() || cache.factors_op_of != &factors) {
+          cache.factors_op = Teuchos::rcp(new FactorsOperator(factors, m.owned_map, replicate));
+          cache.factors_op_of = &factors;
+        }
+        // Flexible GMRES (Saad 1993) keeps the preconditioned vectors Z = M^-1 V
+        // and forms x = Z y: single-precision factors round their input, so
+        // M^-1 is not exactly linear, and x = M^-1 (V y) would carry that
+        // rounding (u_single x cond(K)) into the solution.
+        krylov_solve(cache.reuse_krylov, "gmres", settings.tolerance, settings.reuse_max_iterations,
+                     settings.reuse_max_iterations, m.matrix, m.solution, m.rhs, cache.factors_op, report,
+                     /*flexible=*/true);
+        report.solve_seconds = seconds_since(t0);
+      };
       Mumps* factors = cache.mumps_factors ? cache.mumps.get() : cache.inherited.get();
       if (settings.reuse_factors && factors != nullptr && !cache.refactorise_next) {
-        const auto t0 = std::chrono::steady_clock::now();
-        if (cache.factors_op.is_null() || cache.factors_op_of != factors) {
-          cache.factors_op = Teuchos::rcp(new FactorsOperator(*factors, m.owned_map, replicate));
-          cache.factors_op_of = factors;
-        }
-        krylov_solve(cache.reuse_krylov, "gmres", settings.tolerance, settings.reuse_max_iterations,
-                     settings.reuse_max_iterations, m.matrix, m.solution, m.rhs, cache.factors_op, report);
-        report.solve_seconds = seconds_since(t0);
+        gmres_on(*factors);
         if (report.converged) {
           report.method = "mumps(reused)+gmres";
           cache.cycle_seconds += report.solve_seconds;
@@ -476,21 +495,58 @@ LinearSolveReport LinearSystem::solve(const LinearSolverSettings& settings, std:
           return report;
         }
       }
-      const double gmres_seconds = report.solve_seconds;  // spent on reused factors that were not good enough
+      double gmres_seconds = report.solve_seconds;  // spent on factors that were not good enough
       if (cache.inherited) {  // own factors from now on; frees the workspace for them
         cache.factors_op = Teuchos::null;
         cache.factors_op_of = nullptr;
         cache.inherited.reset();
       }
-      const double residual = solve_mumps(cache.mumps, *m.matrix, *m.solution, *m.rhs, x_full, replicate, report);
-      cache.mumps_factors = std::isfinite(residual);
-      cache.cycle_seconds = report.setup_seconds + report.solve_seconds;
+      MumpsOptions options;
+      if (!cache.exact_factors_only) {
+        options.single_precision = settings.factor_precision == "single";
+        options.blr_tolerance = settings.blr_tolerance;
+      }
+      cache.mumps_factors = factorise_mumps(cache.mumps, *m.matrix, options, report);
+      double setup_seconds = report.setup_seconds;
+      bool solved = false;
+      if (cache.mumps->approximate()) {
+        // Approximate factors precondition GMRES even when fresh.
+        if (cache.mumps_factors) {
+          gmres_on(*cache.mumps);
+          solved = report.converged;
+          if (!solved) gmres_seconds += report.solve_seconds;
+        }
+        if (solved) {
+          report.method = options.single_precision ? "mumps(single)+gmres" : "mumps(blr)+gmres";
+          m.replicate(*m.solution, x_full);
+        } else {  // singular in float, or not good enough: exact factors from now on, for this graph
+          cache.exact_factors_only = true;
+          cache.factors_op = Teuchos::null;
+          cache.factors_op_of = nullptr;
+          cache.mumps.reset();
+          cache.mumps_factors = factorise_mumps(cache.mumps, *m.matrix, MumpsOptions{}, report);
+          setup_seconds += report.setup_seconds;
+        }
+      }
       cache.cycle_solves = 1;
       cache.refactorise_next = false;
+      if (!cache.mumps_factors) {  // singular
+        report.setup_seconds = setup_seconds;
+        report.solve_seconds = gmres_seconds;
+        report.achieved_tolerance = std::numeric_limits<double>::infinity();
+        report.converged = false;
+        return report;
+      }
+      if (!solved) {
+        const double residual = solve_mumps(*cache.mumps, *m.matrix, *m.solution, *m.rhs, x_full, replicate, report);
+        report.method = "mumps";
+        report.iterations = 0;
+        report.achieved_tolerance = residual;
+        report.converged = residual <= kDirectResidualLimit;
+      }
+      report.setup_seconds = setup_seconds;
+      cache.cycle_seconds = report.setup_seconds + report.solve_seconds;
       report.solve_seconds += gmres_seconds;
-      report.iterations = 0;
-      report.achieved_tolerance = residual;
-      report.converged = std::isfinite(residual) && residual <= kDirectResidualLimit;
       return report;
     }
 #endif

@@ -12,6 +12,18 @@
 // order is METIS's nested dissection (Debian's MUMPS has no METIS or SCOTCH
 // built in and would use PORD), and the real workspace S is reused between
 // factorisations (WK_USER) instead of being allocated and faulted in anew.
+// Two ways to make the LU cheaper and approximate, a preconditioner for GMRES
+// rather than a solver (GMRES-based mixed-precision refinement: Amestoy,
+// Buttari, Higham, L'Excellent, Mary & Vieuble, "Combining sparse approximate
+// factorizations with mixed-precision iterative refinement", ACM Trans. Math.
+// Softw., 2023):
+// - single precision: the values are rounded to float and factorised by
+//   smumps, which halves the memory traffic of the factorisation and of each
+//   triangular solve; the residual and GMRES stay in double;
+// - block low rank with tolerance eps > 0 (Amestoy et al. 2015, SIAM J. Sci.
+//   Comput. 37(3) A1451): the off-diagonal blocks of each front are
+//   compressed at accuracy eps, and the solve uses the compressed factors
+//   (ICNTL(35) = 2, CNTL(7) = eps).
 #pragma once
 
 #include <memory>
@@ -22,11 +34,16 @@
 
 namespace rhizo::linalg {
 
+struct MumpsOptions {
+  bool single_precision = false;  ///< factorise a float copy (smumps)
+  double blr_tolerance = 0.0;     ///< 0: full-rank LU, else the low-rank accuracy eps
+};
+
 class Mumps {
 public:
   /// `rows`, `cols`: 1-based global indices of this rank's entries, in the
   /// order in which factorise() will receive their values. Collective.
-  Mumps(MPI_Comm comm, long long n_global, std::vector<int> rows, std::vector<int> cols);
+  Mumps(MPI_Comm comm, long long n_global, std::vector<int> rows, std::vector<int> cols, MumpsOptions options = {});
   ~Mumps();
   Mumps(const Mumps&) = delete;
   Mumps& operator=(const Mumps&) = delete;
@@ -38,13 +55,14 @@ public:
   /// Solves with the last factors. `rhs_on_root`: length n_global on rank 0
   /// (ignored elsewhere), overwritten by the solution. Collective.
   void solve(std::vector<double>& rhs_on_root);
+  /// Whether the factors are approximate (single precision or block low rank).
+  bool approximate() const { return approximate_; }
+
+  struct Backend;  ///< smumps or dmumps behind one interface (Mumps.cpp)
 
 private:
-  struct State;
-  std::unique_ptr<State> s_;
-  void run(int job, const std::string& what);
-  /// Points MUMPS at the shared workspace, at least `growth` x INFO(8).
-  void attach_workspace(double growth);
+  std::unique_ptr<Backend> b_;
+  bool approximate_ = false;
 };
 
 }  // namespace rhizo::linalg

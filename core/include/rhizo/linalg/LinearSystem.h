@@ -45,6 +45,13 @@ struct LinearSolverSettings {
   /// than reuse_max_iterations. The solve still reaches `tolerance`.
   bool reuse_factors = true;
   int reuse_max_iterations = 20;   ///< GMRES iterations on reused factors before a fresh factorisation
+  /// MUMPS only: double | single, the precision of the LU. Single-precision
+  /// factors, or block low-rank ones (blr_tolerance > 0, accuracy eps; 0:
+  /// full rank), are approximate: every solve is then GMRES preconditioned
+  /// by them, to `tolerance` within reuse_max_iterations, and a fresh
+  /// factorisation that does not get there is redone exact (double, full rank).
+  std::string factor_precision = "double";
+  double blr_tolerance = 0.0;
 };
 
 struct LinearSolveReport {
