@@ -19,13 +19,18 @@ constexpr double kTcrit = 0.3 * kN + 1.0e3;  // mu N + c A [N]
 enum Column { T, N, T_interface, n_contact, n_stick, n_slip, ux_top, ux_bottom };
 constexpr int kPoints = 11;  // slave nodes (10 block cells on the interface)
 
-CaseResult block(const std::string& scheme, std::vector<std::string> overrides = {}) {
+CaseResult run_block(const std::string& file, const std::string& scheme, std::vector<std::string> overrides) {
   overrides.push_back("interfaces.block_on_base.scheme.type=" + scheme);
   // One output directory per test: ctest -j runs the tests of one scheme in
   // parallel processes, which must not write the same fields.h5.
   const std::string test = ::testing::UnitTest::GetInstance()->current_test_info()->name();
-  return run_case(std::string(RHIZO_CASES_DIR) + "/sliding_block/sliding_block.yaml", overrides,
-                  std::string(RHIZO_CASE_OUT) + "/sliding_block_" + scheme + "_" + test.substr(0, test.find('/')));
+  const std::string stem = file.substr(0, file.find('.'));
+  return run_case(std::string(RHIZO_CASES_DIR) + "/sliding_block/" + file, overrides,
+                  std::string(RHIZO_CASE_OUT) + "/" + stem + "_" + scheme + "_" + test.substr(0, test.find('/')));
+}
+
+CaseResult block(const std::string& scheme, std::vector<std::string> overrides = {}) {
+  return run_block("sliding_block.yaml", scheme, std::move(overrides));
 }
 
 std::size_t row_at(const CaseResult& r, double t) {
@@ -37,17 +42,19 @@ std::size_t row_at(const CaseResult& r, double t) {
 
 class SlidingBlock : public ::testing::TestWithParam<const char*> {};
 
-TEST_P(SlidingBlock, ThresholdStickOnUnloadingAndReversal) {
-  const CaseResult r = block(GetParam());
+/// The threshold, stick again with a permanent offset on unloading, and the
+/// reversal, for a block with `points` slave nodes of which at least
+/// `stick_pressed` stick under the press.
+void expect_threshold_stick_and_reversal(const CaseResult& r, int points, int stick_pressed) {
   ASSERT_EQ(r.report.status, RunStatus::completed) << r.report.message;
   // Pressed: all in contact and sticking, N = p A.
   const auto& pressed = r.history[row_at(r, 1.0)];
-  EXPECT_EQ(pressed[n_contact], kPoints);
-  EXPECT_EQ(pressed[n_stick], kPoints);
+  EXPECT_EQ(pressed[n_contact], points);
+  EXPECT_GE(pressed[n_stick], stick_pressed);
   EXPECT_NEAR(pressed[N], kN, 1e-9 * kN);
   // Dragged 1 mm (250 times the elastic slip (mu p + c) / eps_T = 4 um): all slip, T = T_crit.
   const auto& dragged = r.history[row_at(r, 2.0)];
-  EXPECT_EQ(dragged[n_slip], kPoints);
+  EXPECT_EQ(dragged[n_slip], points);
   EXPECT_NEAR(dragged[T], kTcrit, 1e-6 * kTcrit) << "reaction on the dragged nodes";
   EXPECT_NEAR(dragged[T_interface], kTcrit, 1e-6 * kTcrit) << "interface resultant";
   // Pulled back 10 um: every point sticks again, the force drops, and the
@@ -55,26 +62,35 @@ TEST_P(SlidingBlock, ThresholdStickOnUnloadingAndReversal) {
   // more than the pull-back (they stay ~0.9 mm from where they started; the
   // rest of the 1 mm drag is the shear of the block's bottom row).
   const auto& back = r.history[row_at(r, 3.0)];
-  EXPECT_EQ(back[n_stick], kPoints);
+  EXPECT_EQ(back[n_stick], points);
   EXPECT_LT(back[T], dragged[T] - 0.01 * kTcrit);
   EXPECT_GT(back[T], 0.0);
   EXPECT_GT(back[ux_bottom], dragged[ux_bottom] - 1.0e-5) << "permanent offset after unloading";
   EXPECT_GT(back[ux_bottom], 0.85e-3);
   // Dragged the other way: T = -T_crit.
   const auto& reversed = r.history.back();
-  EXPECT_EQ(reversed[n_slip], kPoints);
+  EXPECT_EQ(reversed[n_slip], points);
   EXPECT_NEAR(reversed[T], -kTcrit, 1e-6 * kTcrit);
 }
 
-TEST_P(SlidingBlock, JumpsFromStickToSlipInOneIncrement) {
-  // The whole 1 mm drag in one increment: from stick (T = 0) straight to slip.
-  const CaseResult r = block(GetParam(), {"steps.1.dt=1", "steps.1.dt_max=1"});
+/// The whole 1 mm drag in one increment: from stick (T = 0) straight to slip.
+void expect_stick_to_slip_in_one_increment(const CaseResult& r, int points, int stick_pressed) {
   ASSERT_EQ(r.report.status, RunStatus::completed) << r.report.message;
   const auto& dragged = r.history[row_at(r, 2.0)];
-  EXPECT_EQ(r.history[row_at(r, 1.0)][n_stick], kPoints);
-  EXPECT_EQ(dragged[n_slip], kPoints);
+  EXPECT_GE(r.history[row_at(r, 1.0)][n_stick], stick_pressed);
+  EXPECT_EQ(dragged[n_slip], points);
   EXPECT_NEAR(dragged[T], kTcrit, 1e-6 * kTcrit);
   EXPECT_EQ(r.report.cutbacks, 0);
+}
+
+const std::vector<std::string> kOneIncrementDrag = {"steps.1.dt=1", "steps.1.dt_max=1"};
+
+TEST_P(SlidingBlock, ThresholdStickOnUnloadingAndReversal) {
+  expect_threshold_stick_and_reversal(block(GetParam()), kPoints, kPoints);
+}
+
+TEST_P(SlidingBlock, JumpsFromStickToSlipInOneIncrement) {
+  expect_stick_to_slip_in_one_increment(block(GetParam(), kOneIncrementDrag), kPoints, kPoints);
 }
 
 /// Quadratic convergence in the stick phase: the order
@@ -106,6 +122,37 @@ TEST_P(SlidingBlock, NewtonConvergesQuadraticallyInStick) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Schemes, SlidingBlock, ::testing::Values("nts", "nts_stabilised"));
+
+// The same block in 3-D (cases/sliding_block/sliding_block_3d.yaml): A = 1 m
+// x 1 m, node-to-facet contact on non-matching Q4 facets (10 x 10 on
+// 13 x 13), the same closed form T_crit = mu N + c A = 4000 N. Under the
+// press the block's Poisson expansion pulls outward on the interface, most
+// of all at the four corners (expansion in two directions), which may slip.
+constexpr int kPoints3d = 11 * 11;
+constexpr int kStickPressed3d = kPoints3d - 4;
+class SlidingBlock3d : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(SlidingBlock3d, ThresholdStickOnUnloadingAndReversal) {
+  expect_threshold_stick_and_reversal(run_block("sliding_block_3d.yaml", GetParam(), {}), kPoints3d, kStickPressed3d);
+}
+
+// In one increment, with Poisson's ratio 0 for the block. With 0.3, the
+// lateral expansion that friction held under the press is released when the
+// interface starts to slip, in the same (backward Euler) increment as the
+// 1 mm drag, so each point's slip direction is the average of both, tilted
+// off x by up to (nu p / E) x half-width / 1 mm ~ 0.15 rad at the edges, and
+// T = sum (mu p + c) A_i cos(theta_i) falls 1.2e-4 short of T_crit
+// (measured). In steps of 0.1 mm the release is over after a few and T
+// reaches T_crit (the test above); with nu = 0 nothing is released and the
+// closed form holds in one increment.
+TEST_P(SlidingBlock3d, JumpsFromStickToSlipInOneIncrement) {
+  std::vector<std::string> overrides = kOneIncrementDrag;
+  overrides.push_back("bodies.block.material.poisson_ratio=0");
+  expect_stick_to_slip_in_one_increment(run_block("sliding_block_3d.yaml", GetParam(), overrides), kPoints3d,
+                                        kStickPressed3d);
+}
+
+INSTANTIATE_TEST_SUITE_P(Schemes, SlidingBlock3d, ::testing::Values("nts", "nts_stabilised"));
 
 }  // namespace
 }  // namespace rhizo::testing
