@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <ostream>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -91,6 +92,7 @@ struct SolverCase {
   LinearSolverSettings settings;
   std::string method;  ///< expected LinearSolveReport::method ("" = do not check)
 };
+void PrintTo(const SolverCase& c, std::ostream* os) { *os << c.name; }  // gtest: the name, not the bytes
 
 class EverySolver : public ::testing::TestWithParam<SolverCase> {};
 

@@ -587,6 +587,10 @@ void LinearSystem::inherit_factors(LinearSystem& previous) {
   Impl& p = *previous.impl_;
   if (!p.solvers || p.n_global != m.n_global || p.n_owned != m.n_owned) return;
   linalg::SolverCache& from = *p.solvers;
+  if (from.exact_factors_only) {  // approximate factors failed on the old graph: do not retry them
+    if (!m.solvers) m.solvers.reset(new linalg::SolverCache);
+    m.solvers->exact_factors_only = true;
+  }
   std::unique_ptr<linalg::Mumps> factors = from.mumps_factors ? std::move(from.mumps) : std::move(from.inherited);
   from.mumps_factors = false;
   from.factors_op = Teuchos::null;

@@ -228,6 +228,9 @@ void RunOutput::finish(const RunReport& report) {
     tj.set("linear_setup_seconds", t.linear_setup);
     tj.set("linear_solve_seconds", t.linear_solve);
     tj.set("linear_solves", t.linear_solves);
+    Json methods = Json::object();  // how many solves each method did: factorisations, reuses, fallbacks
+    for (const auto& [method, count] : t.linear_methods) methods.set(method, count);
+    tj.set("linear_methods", std::move(methods));
     j.set("timings", std::move(tj));
   }
   if (problem_.has_contact()) {

@@ -411,6 +411,7 @@ LinearSolveReport Problem::solve(std::vector<double>& du, double forcing) {
   timings_.linear_setup += report.setup_seconds;
   timings_.linear_solve += report.solve_seconds;
   ++timings_.linear_solves;
+  ++timings_.linear_methods[report.method];
   if (!report.converged && model_.linear.type == "auto" && report.method != "klu2" && report.method != "mumps") {
     LinearSolverSettings direct = settings;
     direct.type = "direct";
@@ -418,6 +419,7 @@ LinearSolveReport Problem::solve(std::vector<double>& du, double forcing) {
     timings_.linear_setup += report.setup_seconds;
     timings_.linear_solve += report.solve_seconds;
     ++timings_.linear_solves;
+    ++timings_.linear_methods[report.method];
   }
   for (double& x : du) x = -x;
   return report;

@@ -9,6 +9,7 @@
 #pragma once
 
 #include <algorithm>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -123,6 +124,7 @@ public:
     double linear_setup = 0.0;  ///< factorisation or preconditioner
     double linear_solve = 0.0;  ///< triangular solves or Krylov iterations
     int linear_solves = 0;
+    std::map<std::string, int> linear_methods;  ///< solves per LinearSolveReport::method, e.g. "mumps(reused)+gmres"
   };
   const Timings& timings() const { return timings_; }
 
