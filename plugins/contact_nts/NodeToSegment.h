@@ -511,7 +511,7 @@ bool copy_kinematics(const PointJets<N>& r, const PointNodes& p, const ContactSu
   const Jet<N>* q[3] = {&r.gap, &r.slip[0], &r.slip[1]};
   for (int k = 0; k < 3; ++k) {
     out.jacobian.row(k).template head<N>() = q[k]->g.transpose();
-    out.hessian[static_cast<std::size_t>(k)].template topLeftCorner<N, N>() = q[k]->h;
+    out.hessian[static_cast<std::size_t>(k)].template topLeftCorner<N, N>() = q[k]->hessian();
   }
   return true;
 }

@@ -11,8 +11,9 @@
 // Rules (chain rule to second order), for f(a) with f' and f'':
 //   value  f(a),  gradient  f' a.g,  Hessian  f' a.H + f'' a.g a.g^T
 // and for products  (ab).H = a.H b + b.H a + a.g b.g^T + b.g a.g^T.
-// The Hessian is kept symmetric. Cost per operation is O(N^2); N is at most
-// a few tens (one contact point's DOFs).
+// The Hessian is symmetric and stored packed: its upper triangle, row by row
+// (N(N+1)/2 entries, 120 instead of 225 for N = 15), which halves the cost of
+// every operation, O(N^2); N is at most a few tens (one contact point's DOFs).
 #pragma once
 
 #include <cmath>
@@ -23,12 +24,14 @@ namespace rhizo {
 
 template <int N>
 struct Jet {
+  static constexpr int kPacked = N * (N + 1) / 2;
   using Grad = Eigen::Matrix<double, N, 1>;
+  using Packed = Eigen::Matrix<double, kPacked, 1>;
   using Hess = Eigen::Matrix<double, N, N>;
 
   double v = 0.0;
   Grad g = Grad::Zero();
-  Hess h = Hess::Zero();
+  Packed h = Packed::Zero();  ///< upper triangle of the Hessian, row-major: (0,0), (0,1), ..., (0,N-1), (1,1), ...
 
   Jet() = default;
   Jet(double value) : v(value) {}  // NOLINT(google-explicit-constructor): constants mix freely
@@ -43,13 +46,39 @@ struct Jet {
     return j;
   }
 
+  /// The full (symmetric) Hessian.
+  Hess hessian() const {
+    Hess m;
+    int k = 0;
+    for (int i = 0; i < N; ++i)
+      for (int j = i; j < N; ++j, ++k) m(i, j) = m(j, i) = h[k];
+    return m;
+  }
+
+  /// h += s a a^T (packed).
+  static void add_outer(Packed& h, const Grad& a, double s) {
+    int k = 0;
+    for (int i = 0; i < N; ++i) {
+      const double sa = s * a[i];
+      for (int j = i; j < N; ++j, ++k) h[k] += sa * a[j];
+    }
+  }
+  /// h += a b^T + b a^T (packed).
+  static void add_outer_pair(Packed& h, const Grad& a, const Grad& b) {
+    int k = 0;
+    for (int i = 0; i < N; ++i) {
+      const double ai = a[i], bi = b[i];
+      for (int j = i; j < N; ++j, ++k) h[k] += ai * b[j] + bi * a[j];
+    }
+  }
+
   /// f(a) given f(a.v), f'(a.v), f''(a.v).
   static Jet chain(const Jet& a, double f, double df, double d2f) {
     Jet r{Uninitialised{}};
     r.v = f;
     r.g = df * a.g;
     r.h = df * a.h;
-    r.h.noalias() += d2f * (a.g * a.g.transpose());
+    add_outer(r.h, a.g, d2f);
     return r;
   }
 
@@ -121,11 +150,8 @@ Jet<N> operator*(const Jet<N>& a, const Jet<N>& b) {
   Jet<N> r{typename Jet<N>::Uninitialised{}};
   r.v = a.v * b.v;
   r.g = a.g * b.v + b.g * a.v;
-  // The two rank-1 terms as in-place updates: no N x N temporary and no
-  // transposed (strided) read, which made this the contact kernel's hot spot.
   r.h = a.h * b.v + b.h * a.v;
-  r.h.noalias() += a.g * b.g.transpose();
-  r.h.noalias() += b.g * a.g.transpose();
+  Jet<N>::add_outer_pair(r.h, a.g, b.g);  // the contact kernel's hot spot
   return r;
 }
 template <int N>
