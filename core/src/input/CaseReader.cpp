@@ -1192,7 +1192,7 @@ static Model read_case_impl(const std::string& path, const CaseOptions& options,
     ls.reuse_factors = l.flag("reuse_factors", model.mesh.dim == 3).value();
     ls.reuse_max_iterations = l.integer("reuse_max_iterations", 20, Range::closed(1, 1000)).value();
     // Single-precision factors precondition the same GMRES: at 218k DOFs of
-    // the 3-D pull-out, factorisation 121 -> 61 s and GMRES 94 -> 60 s on 2
+    // the 3-D pull-out, factorisation 122 -> 59 s and GMRES 94 -> 49 s on 2
     // ranks, same answer (docs/performance.md §11g). In 2-D, where the LU
     // solves directly (no reuse_factors), exact factors skip GMRES.
     ls.factor_precision =
