@@ -80,6 +80,11 @@ struct SolverCache {
   Teuchos::RCP<const Operator> factors_op;  ///< y = K_factored^-1 x, for GMRES with reused factors
   const Mumps* factors_op_of = nullptr;     ///< the Mumps that factors_op applies
   KrylovState reuse_krylov;
+  /// Before the Mumps that factors_op applies goes away.
+  void drop_factors_op() {
+    factors_op = Teuchos::null;
+    factors_op_of = nullptr;
+  }
 #endif
 
   std::string preconditioner_key;  ///< settings that `preconditioner` was built with
@@ -497,8 +502,7 @@ LinearSolveReport LinearSystem::solve(const LinearSolverSettings& settings, std:
       }
       double gmres_seconds = report.solve_seconds;  // spent on factors that were not good enough
       if (cache.inherited) {  // own factors from now on; frees the workspace for them
-        cache.factors_op = Teuchos::null;
-        cache.factors_op_of = nullptr;
+        cache.drop_factors_op();
         cache.inherited.reset();
       }
       MumpsOptions options;
@@ -521,8 +525,7 @@ LinearSolveReport LinearSystem::solve(const LinearSolverSettings& settings, std:
           m.replicate(*m.solution, x_full);
         } else {  // singular in float, or not good enough: exact factors from now on, for this graph
           cache.exact_factors_only = true;
-          cache.factors_op = Teuchos::null;
-          cache.factors_op_of = nullptr;
+          cache.drop_factors_op();
           cache.mumps.reset();
           cache.mumps_factors = factorise_mumps(cache.mumps, *m.matrix, MumpsOptions{}, report);
           setup_seconds += report.setup_seconds;
@@ -593,14 +596,12 @@ void LinearSystem::inherit_factors(LinearSystem& previous) {
   }
   std::unique_ptr<linalg::Mumps> factors = from.mumps_factors ? std::move(from.mumps) : std::move(from.inherited);
   from.mumps_factors = false;
-  from.factors_op = Teuchos::null;
-  from.factors_op_of = nullptr;
+  from.drop_factors_op();
   if (!factors) return;
   if (!m.solvers) m.solvers.reset(new linalg::SolverCache);
   linalg::SolverCache& to = *m.solvers;
   to.inherited = std::move(factors);
-  to.factors_op = Teuchos::null;
-  to.factors_op_of = nullptr;
+  to.drop_factors_op();
   // The renewal rule's cycle goes on: the factors are the same.
   to.cycle_seconds = from.cycle_seconds;
   to.cycle_solves = from.cycle_solves;
