@@ -73,7 +73,7 @@ struct SolverCache {
   std::unique_ptr<Mumps> mumps;
   bool mumps_factors = false;               ///< mumps holds the factors of an earlier matrix
   std::unique_ptr<Mumps> inherited;         ///< factors of the previous graph's matrix (inherit_factors)
-  double cycle_seconds = 0.0;               ///< since the last factorisation, that one included
+  double cycle_cost = 0.0;                  ///< modelled flops since the last factorisation, that one included
   int cycle_solves = 0;                     ///< solves since the last factorisation, that one included
   bool refactorise_next = false;            ///< the reused factors no longer pay (see solve())
   bool exact_factors_only = false;          ///< approximate factors failed on this graph: exact from now on
@@ -469,7 +469,13 @@ LinearSolveReport LinearSystem::solve(const LinearSolverSettings& settings, std:
       // solve costs more than the mean cost per solve since the last
       // factorisation (that one included): past that point, the mean only
       // grows (the replacement rule of renewal theory, e.g. Barlow & Proschan,
-      // "Mathematical Theory of Reliability", 1965, ch. 4).
+      // "Mathematical Theory of Reliability", 1965, ch. 4). The costs are
+      // modelled in floating-point operations, not measured, so that the
+      // decision, and with it the run, does not depend on the machine's load
+      // (issue 14): a factorisation costs MUMPS's own count of its
+      // elimination, a GMRES iteration a forward and a backward solve with
+      // the factors (2 flops per entry each) and a product with K (2 per
+      // nonzero).
       // The factors: this graph's own, else those inherited from the graph
       // before the last contact rebuild (the new couplings are a few rows).
       // GMRES right-preconditioned by `factors`, to `tolerance`.
@@ -489,13 +495,16 @@ LinearSolveReport LinearSystem::solve(const LinearSolverSettings& settings, std:
         report.solve_seconds = seconds_since(t0);
       };
       Mumps* factors = cache.mumps_factors ? cache.mumps.get() : cache.inherited.get();
+      const double nnz = static_cast<double>(m.matrix->getGlobalNumEntries());
+      const auto iteration_cost = [nnz](const Mumps& f) { return 4.0 * f.factor_entries() + 2.0 * nnz; };
       if (settings.reuse_factors && factors != nullptr && !cache.refactorise_next) {
         gmres_on(*factors);
         if (report.converged) {
           report.method = "mumps(reused)+gmres";
-          cache.cycle_seconds += report.solve_seconds;
+          const double cost = report.iterations * iteration_cost(*factors);
+          cache.cycle_cost += cost;
           ++cache.cycle_solves;
-          cache.refactorise_next = report.solve_seconds > cache.cycle_seconds / cache.cycle_solves;
+          cache.refactorise_next = cost > cache.cycle_cost / cache.cycle_solves;
           m.replicate(*m.solution, x_full);
           return report;
         }
@@ -548,7 +557,10 @@ LinearSolveReport LinearSystem::solve(const LinearSolverSettings& settings, std:
         report.converged = residual <= kDirectResidualLimit;
       }
       report.setup_seconds = setup_seconds;
-      cache.cycle_seconds = report.setup_seconds + report.solve_seconds;
+      // The cycle's first solve: the factorisation, then GMRES on the fresh
+      // approximate factors, or one direct solve (one GMRES iteration's work).
+      cache.cycle_cost = cache.mumps->factor_flops() +
+                         (solved ? report.iterations : 1) * iteration_cost(*cache.mumps);
       report.solve_seconds += gmres_seconds;
       return report;
     }
@@ -603,7 +615,7 @@ void LinearSystem::inherit_factors(LinearSystem& previous) {
   to.inherited = std::move(factors);
   to.drop_factors_op();
   // The renewal rule's cycle goes on: the factors are the same.
-  to.cycle_seconds = from.cycle_seconds;
+  to.cycle_cost = from.cycle_cost;
   to.cycle_solves = from.cycle_solves;
   to.refactorise_next = from.refactorise_next;
 #else

@@ -22,6 +22,8 @@ struct Mumps::Backend {
   virtual ~Backend() = default;
   virtual bool factorise(const double* values) = 0;
   virtual void solve(std::vector<double>& rhs_on_root) = 0;
+  virtual double factor_flops() const = 0;
+  virtual double factor_entries() const = 0;
 };
 
 namespace {
@@ -258,6 +260,14 @@ struct Instance final : Mumps::Backend {
     return true;
   }
 
+  // RINFOG(3): the floating-point operations the elimination took (all ranks);
+  // INFOG(29): the entries in the factors, in millions when negative.
+  double factor_flops() const override { return static_cast<double>(id.rinfog[2]); }
+  double factor_entries() const override {
+    const int e = infog(id, 29);
+    return e < 0 ? -1.0e6 * e : static_cast<double>(e);
+  }
+
   void solve(std::vector<double>& rhs_on_root) override {
     if (!factorised) throw std::logic_error("rhizo::Mumps::solve: no factors (factorise() failed or not called)");
     if (rank == 0) {
@@ -292,5 +302,9 @@ Mumps::~Mumps() = default;
 bool Mumps::factorise(const double* values) { return b_->factorise(values); }
 
 void Mumps::solve(std::vector<double>& rhs_on_root) { b_->solve(rhs_on_root); }
+
+double Mumps::factor_flops() const { return b_->factor_flops(); }
+
+double Mumps::factor_entries() const { return b_->factor_entries(); }
 
 }  // namespace rhizo::linalg

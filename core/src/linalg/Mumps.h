@@ -57,6 +57,13 @@ public:
   void solve(std::vector<double>& rhs_on_root);
   /// Whether the factors are approximate (single precision or block low rank).
   bool approximate() const { return approximate_; }
+  /// Of the last factorisation, the same on every rank: the floating-point
+  /// operations of the elimination (MUMPS RINFOG(3)) and the entries of the
+  /// factors (INFOG(29)). Counts, not timings: the renewal rule of
+  /// LinearSolvers.cpp decides on them, so that a run does not depend on
+  /// the machine's load.
+  double factor_flops() const;
+  double factor_entries() const;
 
   struct Backend;  ///< smumps or dmumps behind one interface (Mumps.cpp)
 
