@@ -16,7 +16,7 @@ target_compile_definitions(rhizo_unit_tests PRIVATE
   RHIZO_BUILD_PLUGIN_DIR="${RHIZO_BUILD_PLUGIN_DIR}")
 gtest_discover_tests(rhizo_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 
-foreach(sub contract errors cases output point plugin_fixture plugin_sdk)
+foreach(sub contract errors cases output point plugin_fixture plugin_sdk restart)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${sub}/CMakeLists.txt)
     add_subdirectory(${sub})
   endif()

@@ -5,6 +5,8 @@
 // 3. step through time with Newton (design §4), writing output as it goes;
 // 4. write summary.json, whatever the outcome (exit 0 or 1).
 #include <cstdio>
+#include <filesystem>
+#include <memory>
 #include <iostream>
 #include <vector>
 
@@ -12,6 +14,7 @@
 #include "rhizo/common/Communicator.h"
 #include "rhizo/input/CaseReader.h"
 #include "rhizo/input/Diagnostics.h"
+#include "rhizo/output/Checkpoint.h"
 #include "rhizo/output/RunOutput.h"
 #include "rhizo/sdk/Parameters.h"
 #include "rhizo/solver/Solver.h"
@@ -20,15 +23,31 @@ namespace rhizo::app {
 
 namespace {
 
-const char* kRunUsage = R"(usage: rhizo run CASE.yaml [--out DIR] [--set key.path=value ...] [--verbose]
+/// Restart into another directory: it starts with the field files of the
+/// run it restarts from (the history is rewritten from the checkpoint).
+void copy_output(const std::string& from, const std::string& to) {
+  namespace fs = std::filesystem;
+  fs::path src = from;
+  if (fs::exists(src / "latest")) src = src.parent_path();  // DIR was the checkpoint folder
+  std::error_code ec;
+  if (fs::equivalent(src, to, ec)) return;
+  fs::create_directories(to);
+  for (const char* f : {"fields.h5", "fields.xdmf"})
+    if (fs::exists(src / f)) fs::copy_file(src / f, fs::path(to) / f, fs::copy_options::overwrite_existing);
+}
+
+const char* kRunUsage = R"(usage: rhizo run CASE.yaml [--out DIR] [--set key.path=value ...] [--restart DIR] [--verbose]
 
 Solves the case and writes, into output.directory (or DIR):
   history.csv      one row per converged increment
   fields.h5/.xdmf  displacement, Cauchy stress, det F, material state (open the .xdmf in ParaView)
   summary.json     status, increments, cut-backs, Newton iterations, wall time, resolved input
+  checkpoint/      with output.checkpoint: {every: N}, the state to restart from
 
   --out DIR               output directory (overrides output.directory)
   --set key.path=value    override any input value, e.g. --set steps.0.dt=0.1
+  --restart DIR           go on from the last checkpoint in DIR (an output directory), writing
+                          into DIR (or into --out, which then starts as a copy of DIR's output)
   --verbose               print the residual of every Newton iteration
 )";
 
@@ -72,12 +91,28 @@ bool parse_case_args(const Communicator& comm, const Args& args, const char* usa
   return true;
 }
 
-int cmd_run(const Communicator& comm, const Args& args) {
-  std::string file;
+int cmd_run(const Communicator& comm, const Args& all_args) {
+  std::string file, restart_dir;
   CaseOptions options;
   bool verbose = false;
+  Args args;
+  for (std::size_t i = 0; i < all_args.size(); ++i) {
+    if (all_args[i] == "--restart" && i + 1 < all_args.size()) {
+      restart_dir = all_args[++i];
+    } else if (all_args[i].rfind("--restart=", 0) == 0) {
+      restart_dir = all_args[i].substr(10);
+    } else if (all_args[i] == "--restart") {
+      if (comm.is_root()) std::fprintf(stderr, "rhizo: --restart needs a directory\n%s", kRunUsage);
+      return 2;
+    } else {
+      args.push_back(all_args[i]);
+    }
+  }
   if (!parse_case_args(comm, args, kRunUsage, file, options, verbose))
     return (args.size() == 1 && (args[0] == "--help" || args[0] == "-h")) ? 0 : 2;
+  // A restart writes into the directory it restarts from, unless --out
+  // names another: that one then starts as a copy of the first's output.
+  if (!restart_dir.empty() && options.output_directory.empty()) options.output_directory = restart_dir;
 
   // 1. Input.
   const Model model = read_case(file, options);
@@ -97,14 +132,52 @@ int cmd_run(const Communicator& comm, const Args& args) {
                  model.name.c_str(), problem.n_dofs(), static_cast<int>(model.bodies.size()), model.steps.size(),
                  comm.size(), model.output.directory.c_str());
 
-  // 3. Time stepping, writing output after every converged increment.
-  RunOutput output(problem, comm, model.output.directory);
-  output.write_initial();
+  // 3. Time stepping, writing output after every converged increment, from
+  // t = 0 or from a checkpoint.
+  std::unique_ptr<RunOutput> output;
+  Restart restart;
+  if (restart_dir.empty()) {
+    output = std::make_unique<RunOutput>(problem, comm, model.output.directory);
+    output->write_initial();
+  } else {
+    std::string error;
+    try {
+      restart = read_checkpoint(restart_dir, problem, comm);  // the same error on every rank
+    } catch (const CheckpointError& e) {
+      error = e.what();
+    }
+    if (error.empty()) {
+      try {  // rank 0: the output files, as they were at the checkpoint
+        if (comm.is_root()) copy_output(restart_dir, model.output.directory);
+        output = std::make_unique<RunOutput>(problem, comm, model.output.directory, restart.reader.get());
+      } catch (const std::exception& e) {  // CheckpointError, a file that cannot be copied or reopened
+        error = e.what();
+      }
+      error = comm.first_nonempty(error);
+    }
+    if (!error.empty()) {
+      if (comm.is_root()) std::fprintf(stderr, "%s: error: cannot restart: %s\n", file.c_str(), error.c_str());
+      return 2;
+    }
+    if (comm.is_root())
+      std::fprintf(stderr, "rhizo: restarting from %s: increment %d, t = %.6g\n", restart.directory.c_str(),
+                   restart.state.increment, restart.state.time);
+  }
+  std::unique_ptr<Checkpointer> checkpoints;
+  if (model.output.checkpoint_every > 0)
+    checkpoints = std::make_unique<Checkpointer>(problem, *output, comm, model.output.directory,
+                                                 model.output.checkpoint_every, restart_dir.empty());
   Solver solver(problem, comm, verbose);
-  const RunReport report = solver.run([&](const IncrementReport& inc) { output.on_increment(inc); });
+  const RunReport report = solver.run(
+      [&](const IncrementReport& inc) { output->on_increment(inc); },
+      [&](const SolverState& st) {
+        if (checkpoints) checkpoints->on_state(st);
+      },
+      restart_dir.empty() ? nullptr : &restart.state);
+  RunOutput& out = *output;
 
   // 4. Summary.
-  output.finish(report);
+  out.finish(report);
   if (comm.is_root()) {
     if (report.status == RunStatus::completed)
       std::fprintf(stderr, "rhizo: completed in %.2f s: %d increments, %d Newton iterations, %d cut-backs\n",

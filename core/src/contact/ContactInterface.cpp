@@ -658,4 +658,71 @@ void ContactInterface::restore() {
   pairing_ = pairing_old_;
 }
 
+void ContactInterface::save(ArchiveWriter& ar) const {
+  const std::size_t n = pairing_old_.size();
+  std::vector<int> ints;  // facet, anchor per point
+  std::vector<double> reals;  // xi (2), reference tangent (3), tangent (3) per point
+  ints.reserve(2 * n);
+  reals.reserve(8 * n);
+  for (std::size_t p = 0; p < n; ++p) {
+    const ContactPairing& c = pairing_old_[p];
+    ints.insert(ints.end(), {c.facet, c.anchor});
+    reals.insert(reals.end(), {c.xi[0], c.xi[1], c.reference_tangent[0], c.reference_tangent[1],
+                               c.reference_tangent[2], tangent_[p][0], tangent_[p][1], tangent_[p][2]});
+  }
+  ar.put("interface " + spec().name + " pairings", ints);
+  ar.put("interface " + spec().name + " frames", reals);
+  ar.put("interface " + spec().name + " law state", law_old_);
+  ar.put("interface " + spec().name + " slip", slip_old_);
+  ar.put("interface " + spec().name + " paired", static_cast<char>(paired_once_));
+  std::vector<int> patterns;  // per point: its length, then its nodes
+  for (const auto& pat : pattern_) {
+    patterns.push_back(static_cast<int>(pat.size()));
+    patterns.insert(patterns.end(), pat.begin(), pat.end());
+  }
+  ar.put("interface " + spec().name + " patterns", patterns);
+}
+
+void ContactInterface::load(ArchiveReader& ar) {
+  const std::size_t n = pairing_old_.size();
+  const std::vector<int> ints = ar.get_vector<int>("interface " + spec().name + " pairings", 2 * n);
+  const std::vector<double> reals = ar.get_vector<double>("interface " + spec().name + " frames", 8 * n);
+  for (std::size_t p = 0; p < n; ++p) {
+    ContactPairing& c = pairing_old_[p];
+    c.facet = ints[2 * p];
+    c.anchor = ints[2 * p + 1];
+    const double* r = reals.data() + 8 * p;
+    c.xi = Vec2(r[0], r[1]);
+    c.reference_tangent = Vec3(r[2], r[3], r[4]);
+    tangent_[p] = Vec3(r[5], r[6], r[7]);
+    // Bounds only (the counts of node indices exceed those of facets and
+    // cells): an index from another case must not reach the scheme.
+    if (c.facet < -1 || c.facet >= static_cast<int>(master_facets_.size() + master_cells_.size()) ||
+        c.anchor < -1 || c.anchor >= static_cast<int>(master_nodes_.size()))
+      ar.fail("interface '" + spec().name + "': point " + std::to_string(p) + " is paired with facet " +
+              std::to_string(c.facet) + " (anchor " + std::to_string(c.anchor) + "), which this interface lacks");
+  }
+  pairing_ = pairing_old_;
+  law_old_ = ar.get_vector<double>("interface " + spec().name + " law state", law_old_.size());
+  law_new_ = law_old_;
+  slip_old_ = ar.get_vector<double>("interface " + spec().name + " slip", slip_old_.size());
+  for (std::size_t p = 0; p < n; ++p) results_[p].slip = slip_old_[p];
+  paired_once_ = ar.get<char>("interface " + spec().name + " paired") != 0;
+  const std::vector<int> patterns = ar.get_vector<int>("interface " + spec().name + " patterns");
+  std::size_t k = 0;
+  const int n_nodes = model_.mesh.n_nodes();
+  for (auto& pat : pattern_) {
+    const int len = k < patterns.size() ? patterns[k++] : -1;
+    if (len < 0 || static_cast<std::size_t>(len) > patterns.size() - k)
+      ar.fail("interface '" + spec().name + "': the sparsity patterns are truncated");
+    pat.assign(patterns.begin() + static_cast<std::ptrdiff_t>(k), patterns.begin() + static_cast<std::ptrdiff_t>(k + len));
+    k += static_cast<std::size_t>(len);
+    for (int g : pat)
+      if (g < 0 || g >= n_nodes) ar.fail("interface '" + spec().name + "': a sparsity pattern names node " + std::to_string(g));
+  }
+  if (k != patterns.size()) ar.fail("interface '" + spec().name + "': the sparsity patterns do not fit its points");
+  std::fill(ping_pong_.begin(), ping_pong_.end(), 0);
+  std::fill(left_facet_.begin(), left_facet_.end(), -2);
+}
+
 }  // namespace rhizo

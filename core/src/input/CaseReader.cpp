@@ -1233,6 +1233,11 @@ static Model read_case_impl(const std::string& path, const CaseOptions& options,
       model.output.fields_every = fr.integer("every", 1, Range::at_least(1)).value();
       fr.finish();
     }
+    if (YAML::Node c = r.get("checkpoint")) {
+      MapReader cr(file, c, "output.checkpoint", diag);
+      model.output.checkpoint_every = cr.integer("every", 1, Range::at_least(1)).value();
+      cr.finish();
+    }
     if (YAML::Node h = r.get("history")) {
       if (!h.IsSequence()) r.error(h, "'history' must be a list");
       std::set<std::string> names;

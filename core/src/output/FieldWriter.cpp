@@ -37,6 +37,7 @@
 #include <set>
 #include <sstream>
 #include <stdexcept>
+#include <cstdlib>
 #include <system_error>
 
 namespace rhizo {
@@ -334,16 +335,16 @@ struct FieldWriter::Impl {
   std::vector<FrameRecord> frames;
   int next_frame = 0;  ///< a frame that failed half-way leaves its index unused
 
+  /// Validates the mesh and interfaces, names the groups, creates the directory.
+  void setup(const std::string& dir, const Mesh& mesh, const std::vector<InterfacePoints>& interfaces);
   void write_mesh(const Mesh& mesh);
   void write_interfaces(const Mesh& mesh);
   void write_xdmf() const;
 };
 
-FieldWriter::FieldWriter(const std::string& directory, const Mesh& mesh,
-                         const std::vector<InterfacePoints>& interfaces)
-    : impl_(std::make_unique<Impl>()) {
-  Impl& m = *impl_;
-  m.directory = directory;
+void FieldWriter::Impl::setup(const std::string& dir, const Mesh& mesh, const std::vector<InterfacePoints>& interfaces) {
+  Impl& m = *this;
+  m.directory = dir;
   m.h5_path = (m.directory / kH5FileName).string();
   m.xdmf_path = (m.directory / kXdmfFileName).string();
 
@@ -413,7 +414,13 @@ FieldWriter::FieldWriter(const std::string& directory, const Mesh& mesh,
     throw std::runtime_error("cannot create output directory '" + m.directory.string() + "': " +
                              ec.message());
   }
+}
 
+FieldWriter::FieldWriter(const std::string& directory, const Mesh& mesh,
+                         const std::vector<InterfacePoints>& interfaces)
+    : impl_(std::make_unique<Impl>()) {
+  Impl& m = *impl_;
+  m.setup(directory, mesh, interfaces);
   QuietHdf5Errors quiet;
   Handle fapl(file_access_without_locking(), H5Pclose);
   m.file = H5Fcreate(m.h5_path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl.get());
@@ -422,6 +429,119 @@ FieldWriter::FieldWriter(const std::string& directory, const Mesh& mesh,
     m.write_mesh(mesh);
     m.write_interfaces(mesh);
     Handle frames(create_group(m.file, "frames", m.h5_path, "/frames"), H5Gclose);
+    if (H5Fflush(m.file, H5F_SCOPE_GLOBAL) < 0) hdf5_failure(m.h5_path, "flush");
+    m.write_xdmf();
+  } catch (...) {
+    H5Fclose(m.file);
+    m.file = -1;
+    throw;
+  }
+}
+
+namespace {
+
+/// The XDMF attribute types, so that a record read back points to a literal.
+const char* attribute_type(const std::string& t) {
+  for (const char* known : {"Scalar", "Vector", "Tensor6", "Tensor"})
+    if (t == known) return known;
+  return nullptr;
+}
+
+void save_records(ArchiveWriter& ar, const std::string& what, const std::vector<AttributeRecord>& records) {
+  ar.put(what, records.size());
+  for (const AttributeRecord& a : records) {
+    ar.put("name", a.name);
+    ar.put("type", std::string(a.type));
+    ar.put("rows", a.n_rows);
+    ar.put("columns", a.n_columns);
+    ar.put("dataset", a.h5_path);
+  }
+}
+
+std::vector<AttributeRecord> load_records(ArchiveReader& ar, const std::string& what) {
+  const std::size_t n = ar.get<std::size_t>(what);
+  if (n > 100000) ar.fail("corrupt field-frame records");
+  std::vector<AttributeRecord> records(n);
+  for (AttributeRecord& a : records) {
+    a.name = ar.get_string("name");
+    const std::string type = ar.get_string("type");
+    a.type = attribute_type(type);
+    if (!a.type) ar.fail("unknown XDMF attribute type '" + type + "'");
+    a.n_rows = ar.get<long long>("rows");
+    a.n_columns = ar.get<int>("columns");
+    a.h5_path = ar.get_string("dataset");
+  }
+  return records;
+}
+
+}  // namespace
+
+void FieldWriter::save(ArchiveWriter& ar) const {
+  const Impl& m = *impl_;
+  ar.put("field frames", m.frames.size());
+  ar.put("next field frame", m.next_frame);
+  for (const FrameRecord& f : m.frames) {
+    ar.put("frame time", f.time);
+    ar.put("frame step", f.step);
+    ar.put("frame index", f.index);
+    save_records(ar, "nodal fields", f.nodal);
+    for (const auto& c : f.cell) save_records(ar, "cell fields", c);
+    for (const auto& p : f.point) save_records(ar, "point fields", p);
+  }
+}
+
+FieldWriter::FieldWriter(const std::string& directory, const Mesh& mesh, const std::vector<InterfacePoints>& interfaces,
+                         ArchiveReader& state)
+    : impl_(std::make_unique<Impl>()) {
+  Impl& m = *impl_;
+  m.setup(directory, mesh, interfaces);
+  const std::size_t n = state.get<std::size_t>("field frames");
+  m.next_frame = state.get<int>("next field frame");
+  if (n > static_cast<std::size_t>(std::max(0, m.next_frame))) state.fail("corrupt field-frame list");
+  for (std::size_t k = 0; k < n; ++k) {
+    FrameRecord f;
+    f.time = state.get<double>("frame time");
+    f.step = state.get<int>("frame step");
+    f.index = state.get<int>("frame index");
+    f.nodal = load_records(state, "nodal fields");
+    for (std::size_t b = 0; b < m.blocks.size(); ++b) f.cell.push_back(load_records(state, "cell fields"));
+    for (std::size_t i = 0; i < m.interfaces.size(); ++i) f.point.push_back(load_records(state, "point fields"));
+    m.frames.push_back(std::move(f));
+  }
+  QuietHdf5Errors quiet;
+  Handle fapl(file_access_without_locking(), H5Pclose);
+  m.file = H5Fopen(m.h5_path.c_str(), H5F_ACC_RDWR, fapl.get());
+  if (m.file < 0) throw CheckpointError(m.h5_path + ": cannot reopen the field file of the run to restart");
+  try {
+    // Every listed dataset must be there; frames written after the
+    // checkpoint are unlinked (their space is not reclaimed: h5repack does).
+    for (const FrameRecord& f : m.frames) {
+      std::vector<const AttributeRecord*> all;
+      for (const auto& a : f.nodal) all.push_back(&a);
+      for (const auto& c : f.cell)
+        for (const auto& a : c) all.push_back(&a);
+      for (const auto& p : f.point)
+        for (const auto& a : p) all.push_back(&a);
+      for (const AttributeRecord* a : all) {
+        Handle d(H5Dopen2(m.file, a->h5_path.c_str(), H5P_DEFAULT), H5Dclose);
+        if (!d.valid()) throw CheckpointError(m.h5_path + ": lacks " + a->h5_path + ", which the checkpoint lists");
+      }
+    }
+    Handle frames(H5Gopen2(m.file, "frames", H5P_DEFAULT), H5Gclose);
+    if (!frames.valid()) throw CheckpointError(m.h5_path + ": has no /frames group");
+    H5G_info_t info;
+    if (H5Gget_info(frames.get(), &info) < 0) hdf5_failure(m.h5_path, "list /frames");
+    std::vector<std::string> later;
+    for (hsize_t k = 0; k < info.nlinks; ++k) {
+      char name[64] = {0};
+      if (H5Lget_name_by_idx(frames.get(), ".", H5_INDEX_NAME, H5_ITER_INC, k, name, sizeof name, H5P_DEFAULT) < 0)
+        hdf5_failure(m.h5_path, "list /frames");
+      char* end = nullptr;
+      const long index = std::strtol(name, &end, 10);
+      if (end != name && *end == '\0' && index >= m.next_frame) later.emplace_back(name);
+    }
+    for (const std::string& name : later)
+      if (H5Ldelete(frames.get(), name.c_str(), H5P_DEFAULT) < 0) hdf5_failure(m.h5_path, "unlink /frames/" + name);
     if (H5Fflush(m.file, H5F_SCOPE_GLOBAL) < 0) hdf5_failure(m.h5_path, "flush");
     m.write_xdmf();
   } catch (...) {

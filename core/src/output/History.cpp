@@ -35,6 +35,21 @@ void append_csv_field(std::string& line, const std::string& field) {
 
 History::History(const std::string& path, std::vector<std::string> column_names)
     : path_(path), column_names_(std::move(column_names)) {
+  std::string header = "step,time";
+  for (const auto& name : column_names_) {
+    header += ',';
+    append_csv_field(header, name);
+  }
+  header += ",newton_iterations,wall_seconds\n";
+  open_with(header);
+}
+
+History::History(const std::string& path, std::vector<std::string> column_names, const std::string& text)
+    : path_(path), column_names_(std::move(column_names)) {
+  open_with(text);
+}
+
+void History::open_with(const std::string& text) {
   const std::filesystem::path parent = std::filesystem::path(path_).parent_path();
   if (!parent.empty()) {
     std::error_code ec;
@@ -47,17 +62,12 @@ History::History(const std::string& path, std::vector<std::string> column_names)
   file_ = std::fopen(path_.c_str(), "w");
   if (!file_) throw std::runtime_error("cannot open history file '" + path_ + "': " + std::strerror(errno));
 
-  std::string header = "step,time";
-  for (const auto& name : column_names_) {
-    header += ',';
-    append_csv_field(header, name);
-  }
-  header += ",newton_iterations,wall_seconds\n";
-  if (std::fputs(header.c_str(), file_) < 0 || std::fflush(file_) != 0) {
+  if (std::fputs(text.c_str(), file_) < 0 || std::fflush(file_) != 0) {
     std::fclose(file_);
     file_ = nullptr;
     throw std::runtime_error("cannot write history file '" + path_ + "'");
   }
+  text_ = text;
 }
 
 History::~History() {
@@ -85,6 +95,7 @@ void History::append(int step, double time, const std::vector<double>& values, i
   if (std::fputs(line.c_str(), file_) < 0 || std::fflush(file_) != 0) {
     throw std::runtime_error("cannot write history file '" + path_ + "': " + std::strerror(errno));
   }
+  text_ += line;
 }
 
 }  // namespace rhizo

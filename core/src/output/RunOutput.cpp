@@ -30,13 +30,55 @@ std::vector<InterfacePoints> interface_points(const Problem& problem) {
 
 }  // namespace
 
-RunOutput::RunOutput(const Problem& problem, const Communicator& comm, const std::string& directory)
+RunOutput::RunOutput(const Problem& problem, const Communicator& comm, const std::string& directory,
+                     ArchiveReader* restart)
     : problem_(problem), comm_(comm), directory_(directory) {
-  if (comm_.is_root()) {
-    std::filesystem::create_directories(directory_);
-    history_ = std::make_unique<History>(directory_ + "/history.csv", history_names(problem_.model()));
+  if (!comm_.is_root()) return;
+  std::filesystem::create_directories(directory_);
+  const std::string history_path = directory_ + "/history.csv";
+  if (!restart) {
+    history_ = std::make_unique<History>(history_path, history_names(problem_.model()));
     fields_ = std::make_unique<FieldWriter>(directory_, problem_.model().mesh, interface_points(problem_));
+    return;
   }
+  ArchiveReader& ar = *restart;
+  const std::string text = ar.get_string("history");
+  frames_ = ar.get<int>("field frames written");
+  last_field_increment_ = ar.get<int>("last field increment");
+  const std::size_t n = ar.get<std::size_t>("increment log");
+  if (n > text.size()) ar.fail("corrupt increment log");
+  increments_.resize(n);
+  for (IncrementReport& inc : increments_) {
+    const std::vector<int> i = ar.get_vector<int>("log counts", 5);
+    inc.step = i[0];
+    inc.increment = i[1];
+    inc.newton_iterations = i[2];
+    inc.cutbacks = i[3];
+    inc.pairing_changes = i[4];
+    const std::vector<double> t = ar.get_vector<double>("log times", 2);
+    inc.time = t[0];
+    inc.dt = t[1];
+    inc.residuals = ar.get_vector<double>("log residuals");
+    if (inc.step < 0 || inc.step >= static_cast<int>(problem_.model().steps.size())) ar.fail("corrupt increment log");
+  }
+  if (!increments_.empty()) last_ = increments_.back();
+  history_ = std::make_unique<History>(history_path, history_names(problem_.model()), text);
+  fields_ = std::make_unique<FieldWriter>(directory_, problem_.model().mesh, interface_points(problem_), ar);
+}
+
+void RunOutput::save(ArchiveWriter& ar) const {
+  if (!comm_.is_root()) return;
+  ar.put("history", history_->text());
+  ar.put("field frames written", frames_);
+  ar.put("last field increment", last_field_increment_);
+  ar.put("increment log", increments_.size());
+  for (const IncrementReport& inc : increments_) {
+    ar.put("log counts", std::vector<int>{inc.step, inc.increment, inc.newton_iterations, inc.cutbacks,
+                                          inc.pairing_changes});
+    ar.put("log times", std::vector<double>{inc.time, inc.dt});
+    ar.put("log residuals", inc.residuals);
+  }
+  fields_->save(ar);
 }
 
 std::vector<double> RunOutput::history_values() const {
@@ -185,18 +227,7 @@ void RunOutput::on_increment(const IncrementReport& inc) {
     ++frames_;
     last_field_increment_ = inc.increment;
   }
-  Json residuals = Json::array();
-  for (double r : inc.residuals) residuals.push_back(r);
-  Json j = Json::object();
-  j.set("increment", inc.increment);
-  j.set("step", m.steps[inc.step].name);
-  j.set("time", inc.time);
-  j.set("dt", inc.dt);
-  j.set("newton_iterations", inc.newton_iterations);
-  j.set("cutbacks", inc.cutbacks);
-  if (problem_.has_contact()) j.set("pairing_changes", inc.pairing_changes);
-  j.set("residuals", std::move(residuals));
-  increments_.push_back(std::move(j));
+  increments_.push_back(inc);
 }
 
 void RunOutput::finish(const RunReport& report) {
@@ -250,7 +281,22 @@ void RunOutput::finish(const RunReport& report) {
     }
     j.set("interfaces", std::move(ifs));
   }
-  j.set("increment_log", increments_);
+  Json log = Json::array();
+  for (const IncrementReport& inc : increments_) {
+    Json residuals = Json::array();
+    for (double r : inc.residuals) residuals.push_back(r);
+    Json e = Json::object();
+    e.set("increment", inc.increment);
+    e.set("step", m.steps[static_cast<std::size_t>(inc.step)].name);
+    e.set("time", inc.time);
+    e.set("dt", inc.dt);
+    e.set("newton_iterations", inc.newton_iterations);
+    e.set("cutbacks", inc.cutbacks);
+    if (problem_.has_contact()) e.set("pairing_changes", inc.pairing_changes);
+    e.set("residuals", std::move(residuals));
+    log.push_back(std::move(e));
+  }
+  j.set("increment_log", std::move(log));
   j.set("resolved_input", m.resolved_input);
   std::ofstream os(directory_ + "/summary.json");
   j.write(os);

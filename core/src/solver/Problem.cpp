@@ -452,6 +452,64 @@ void Problem::restore() {
   }
 }
 
+namespace {
+
+std::vector<double> flatten(const std::vector<Mat3>& m) {
+  std::vector<double> v(9 * m.size());
+  for (std::size_t p = 0; p < m.size(); ++p)
+    for (int i = 0; i < 9; ++i) v[9 * p + static_cast<std::size_t>(i)] = m[p](i / 3, i % 3);
+  return v;
+}
+
+void unflatten(const std::vector<double>& v, std::vector<Mat3>& m) {
+  for (std::size_t p = 0; p < m.size(); ++p)
+    for (int i = 0; i < 9; ++i) m[p](i / 3, i % 3) = v[9 * p + static_cast<std::size_t>(i)];
+}
+
+std::string store_name(const Model& model, const BlockStore& s) {
+  return "body " + model.bodies[static_cast<std::size_t>(s.body)].name + " block " +
+         model.mesh.blocks[static_cast<std::size_t>(s.block)].name;
+}
+
+}  // namespace
+
+void Problem::save(ArchiveWriter& ar) const {
+  ar.put("displacement", u_old_);
+  ar.put("stores", stores_.size());
+  for (const BlockStore& s : stores_) {
+    const std::string name = store_name(model_, s);
+    ar.put(name + " state", s.state_old);
+    ar.put(name + " F", flatten(s.F_old));
+    ar.put(name + " cauchy", flatten(s.cauchy));
+    ar.put(name + " volume", s.volume);
+  }
+  ar.put("interfaces", interfaces_.size());
+  for (const ContactInterface& ci : interfaces_) ci.save(ar);
+}
+
+void Problem::load(ArchiveReader& ar) {
+  u_old_ = ar.get_vector<double>("displacement", u_.size());
+  u_ = u_old_;
+  if (ar.get<std::size_t>("stores") != stores_.size()) ar.fail("the number of element blocks differs from the case's");
+  for (BlockStore& s : stores_) {
+    const std::string name = store_name(model_, s);
+    s.state_old = ar.get_vector<double>(name + " state", s.state_old.size());
+    s.state_new = s.state_old;
+    unflatten(ar.get_vector<double>(name + " F", 9 * s.F_old.size()), s.F_old);
+    s.F_new = s.F_old;
+    unflatten(ar.get_vector<double>(name + " cauchy", 9 * s.cauchy.size()), s.cauchy);
+    s.volume = ar.get_vector<double>(name + " volume", s.volume.size());
+  }
+  if (ar.get<std::size_t>("interfaces") != interfaces_.size()) ar.fail("the number of interfaces differs from the case's");
+  for (ContactInterface& ci : interfaces_) ci.load(ar);
+}
+
+void Problem::renew_linear_system() {
+  std::vector<std::vector<long long>> dofs = base_dofs_;
+  for (const auto& ci : interfaces_) ci.append_patterns(dofs);
+  system_ = std::make_unique<LinearSystem>(comm_, n_dofs(), owned_dofs_, dofs);
+}
+
 Mat3 Problem::average_stress(int body) const {
   std::vector<double> acc(10, 0.0);
   for (const auto& s : stores_) {

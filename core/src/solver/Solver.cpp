@@ -161,29 +161,74 @@ bool Solver::newton(int step, double time, double dt, std::vector<double>& resid
   return false;
 }
 
-RunReport Solver::run(const Observer& on_increment) {
+void SolverState::save(ArchiveWriter& ar) const {
+  ar.put("solver step", step);
+  ar.put("solver time", time);
+  ar.put("solver increment", increment);
+  ar.put("solver dt", dt);
+  ar.put("solver last dt", last_dt);
+  ar.put("solver last increment", last_increment);
+  ar.put("solver rates", std::vector<double>{first_rate, last_rate, force_scale, wall_seconds});
+  ar.put("solver counts", std::vector<int>{cutbacks, newton_iterations, linear_iterations});
+}
+
+void SolverState::load(ArchiveReader& ar) {
+  step = ar.get<int>("solver step");
+  time = ar.get<double>("solver time");
+  increment = ar.get<int>("solver increment");
+  dt = ar.get<double>("solver dt");
+  last_dt = ar.get<double>("solver last dt");
+  last_increment = ar.get_vector<double>("solver last increment");
+  const std::vector<double> r = ar.get_vector<double>("solver rates", 4);
+  first_rate = r[0];
+  last_rate = r[1];
+  force_scale = r[2];
+  wall_seconds = r[3];
+  const std::vector<int> c = ar.get_vector<int>("solver counts", 3);
+  cutbacks = c[0];
+  newton_iterations = c[1];
+  linear_iterations = c[2];
+  started = true;
+  if (step < 0 || increment < 0 || !(dt > 0.0) || !std::isfinite(time)) ar.fail("the time-stepping state is corrupt");
+}
+
+RunReport Solver::run(const Observer& on_increment, const StateObserver& on_state, const SolverState* resume) {
   const auto t0 = std::chrono::steady_clock::now();
   const Model& model = problem_.model();
   RunReport report;
-  double time = 0.0;
-  int increment = 0;
-  // The last converged increment of the current step, for the extrapolated
-  // initial guess (empty at the start of a step, where loads change course).
-  std::vector<double> last_increment, u_start;
-  double last_dt = 0.0;
+  // The state the next increment starts from (SolverState): t = 0, or a
+  // checkpoint's. It holds the last converged increment of the current step,
+  // for the extrapolated initial guess (empty at the start of a step, where
+  // loads change course), and the displacement rate |du| / dt of the step's
+  // first converged increment and of the last one: their ratio tells a
+  // collapse from a numerical failure when a step stops (below).
+  SolverState st = resume ? *resume : SolverState{};
+  if (resume && st.step >= static_cast<int>(model.steps.size()))
+    throw CheckpointError("the checkpoint is at step " + std::to_string(st.step + 1) + ", the case has " +
+                          std::to_string(model.steps.size()));
+  if (resume && st.last_increment.size() != problem_.displacement().size() && !st.last_increment.empty())
+    throw CheckpointError("the checkpoint's last increment does not fit the case's DOFs");
+  force_scale_ = st.force_scale;
+  linear_iterations_ = st.linear_iterations;
+  report.cutbacks = st.cutbacks;
+  report.newton_iterations = st.newton_iterations;
+  const double wall0 = st.wall_seconds;
+  const auto wall = [&] { return wall0 + seconds_since(t0); };
+  std::vector<double> u_start;
   const bool extrapolate = model.time_step.extrapolation == "linear";
-  // Displacement rate |du| / dt of the step's first converged increment and
-  // of the last one: their ratio tells a collapse from a numerical failure
-  // when a step stops (below).
-  double first_rate = 0.0, last_rate = 0.0;
-  for (int s = 0; s < static_cast<int>(model.steps.size()); ++s) {
+  for (int s = st.step; s < static_cast<int>(model.steps.size()); ++s) {
     const StepSpec& step = model.steps[s];
-    double dt = step.dt;
+    // A step starts afresh unless a restart resumes it part-way.
+    if (!(st.started && s == st.step)) {
+      st.dt = step.dt;
+      st.last_increment.clear();
+      st.first_rate = st.last_rate = 0.0;
+    }
+    st.started = true;
+    double& time = st.time;
     int cutbacks_here = 0;
-    last_increment.clear();
-    first_rate = last_rate = 0.0;
     while (time < step.end_time - 1e-12 * std::max(1.0, std::abs(step.end_time))) {
-      double dt_try = std::min(dt, step.end_time - time);
+      double dt_try = std::min(st.dt, step.end_time - time);
       // Avoid a sliver at the end of the step.
       if (step.end_time - (time + dt_try) < 1e-3 * dt_try) dt_try = step.end_time - time;
       const double t_new = time + dt_try;
@@ -205,10 +250,10 @@ RunReport Solver::run(const Observer& on_increment) {
       // steady plastic flow or a steady slip it is nearly the answer. The
       // constrained DOFs are then set to their prescribed values by Newton.
       u_start = problem_.displacement();
-      if (extrapolate && !last_increment.empty()) {
-        const double ratio = dt_try / last_dt;
+      if (extrapolate && !st.last_increment.empty()) {
+        const double ratio = dt_try / st.last_dt;
         auto& u = problem_.displacement();
-        for (std::size_t g = 0; g < u.size(); ++g) u[g] += ratio * last_increment[g];
+        for (std::size_t g = 0; g < u.size(); ++g) u[g] += ratio * st.last_increment[g];
       }
       bool ok = false;
       if (problem_.has_contact()) {
@@ -235,11 +280,11 @@ RunReport Solver::run(const Observer& on_increment) {
         problem_.restore();
         ++report.cutbacks;
         ++cutbacks_here;
-        dt = dt_try * model.time_step.cutback;
+        st.dt = dt_try * model.time_step.cutback;
         if (comm_.is_root())
           std::fprintf(stderr, "  step '%s' t=%.6g dt=%.3g: %s; cutting back to dt=%.3g\n", step.name.c_str(),
-                       t_new, dt_try, why.c_str(), dt);
-        if (dt < step.dt_min * (1 - 1e-12)) {
+                       t_new, dt_try, why.c_str(), st.dt);
+        if (st.dt < step.dt_min * (1 - 1e-12)) {
           report.status = RunStatus::not_converged;
           std::ostringstream os;
           os << "step '" << step.name << "' did not converge at t = " << t_new << " (" << why
@@ -251,6 +296,7 @@ RunReport Solver::run(const Observer& on_increment) {
           // structure has all but lost its stiffness: the loads have reached
           // the limit load, and no dt can carry them further.
           constexpr double kCollapseRate = 20.0;
+          const double first_rate = st.first_rate, last_rate = st.last_rate;
           if (first_rate > 0.0 && last_rate > kCollapseRate * first_rate) {
             std::ostringstream c;
             c << "collapse: the loads of step '" << step.name << "' have reached the limit load the model can carry"
@@ -264,43 +310,44 @@ RunReport Solver::run(const Observer& on_increment) {
             report.message = os.str();
           }
           report.failed_time = t_new;
-          report.increments = increment;
+          report.increments = st.increment;
           report.linear_iterations = linear_iterations_;
-          report.wall_seconds = seconds_since(t0);
+          report.wall_seconds = wall();
           return report;
         }
         continue;
       }
       {
         const auto& u = problem_.displacement();
-        last_increment.resize(u.size());
+        st.last_increment.resize(u.size());
         double norm2 = 0.0;
         for (std::size_t g = 0; g < u.size(); ++g) {
-          last_increment[g] = u[g] - u_start[g];
-          norm2 += last_increment[g] * last_increment[g];
+          st.last_increment[g] = u[g] - u_start[g];
+          norm2 += st.last_increment[g] * st.last_increment[g];
         }
-        last_dt = dt_try;
-        last_rate = std::sqrt(norm2) / dt_try;  // u is replicated on every rank
-        if (first_rate == 0.0) first_rate = last_rate;
+        st.last_dt = dt_try;
+        st.last_rate = std::sqrt(norm2) / dt_try;  // u is replicated on every rank
+        if (st.first_rate == 0.0) st.first_rate = st.last_rate;
       }
       problem_.commit();
       time = t_new;
-      ++increment;
+      ++st.increment;
+      st.step = s;
       IncrementReport inc;
       inc.step = s;
-      inc.increment = increment;
+      inc.increment = st.increment;
       inc.time = time;
       inc.dt = dt_try;
       inc.newton_iterations = iterations;
       inc.cutbacks = cutbacks_here;
       inc.residuals = residuals;
       inc.pairing_changes = problem_.pairing_changes();
-      inc.wall_seconds = seconds_since(t0);
+      inc.wall_seconds = wall();
       inc.last_of_step = time >= step.end_time - 1e-12 * std::max(1.0, std::abs(step.end_time));
       cutbacks_here = 0;
       if (comm_.is_root())
         std::fprintf(stderr, "  step '%s' increment %d  t=%.6g  dt=%.3g  iterations %d  residual %.2e\n",
-                     step.name.c_str(), increment, time, dt_try, iterations, residuals.back());
+                     step.name.c_str(), st.increment, time, dt_try, iterations, residuals.back());
       on_increment(inc);
       // Growth: by `growth` after an increment of at most target_iterations
       // Newton iterations, by growth^2 after one of at most half as many, so
@@ -310,12 +357,20 @@ RunReport Solver::run(const Observer& on_increment) {
       double factor = 1.0;
       if (2 * iterations <= target) factor = model.time_step.growth * model.time_step.growth;
       else if (iterations <= target) factor = model.time_step.growth;
-      dt = std::min(dt_try * factor, step.dt_max);
+      st.dt = std::min(dt_try * factor, step.dt_max);
+      if (on_state) {
+        st.force_scale = force_scale_;
+        st.cutbacks = report.cutbacks;
+        st.newton_iterations = report.newton_iterations;
+        st.linear_iterations = linear_iterations_;
+        st.wall_seconds = wall();
+        on_state(st);
+      }
     }
   }
-  report.increments = increment;
+  report.increments = st.increment;
   report.linear_iterations = linear_iterations_;
-  report.wall_seconds = seconds_since(t0);
+  report.wall_seconds = wall();
   return report;
 }
 

@@ -25,6 +25,7 @@
 #include <string>
 #include <vector>
 
+#include "rhizo/common/Archive.h"
 #include "rhizo/model/Model.h"
 #include "rhizo/sdk/ContactScheme.h"
 #include "rhizo/sdk/InterfaceLaw.h"
@@ -85,6 +86,11 @@ public:
 
   void commit();
   void restore();
+  /// The converged state (checkpoint, issue 14): pairings, law states, slip
+  /// paths, tangents and the sparsity patterns. load() throws
+  /// CheckpointError when the archive does not fit this interface.
+  void save(ArchiveWriter& ar) const;
+  void load(ArchiveReader& ar);
 
   /// Trial results of the owned points (others are default: open, zero).
   const std::vector<ContactPointResult>& results() const { return results_; }

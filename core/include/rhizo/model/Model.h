@@ -212,6 +212,7 @@ struct HistorySpec {
 struct OutputSpec {
   std::string directory = "out";
   int fields_every = 1;  ///< write a field frame every n converged increments (and the last)
+  int checkpoint_every = 0;  ///< write a checkpoint every n converged increments; 0: none (Checkpoint.h)
   std::vector<HistorySpec> history;
 };
 

@@ -44,6 +44,7 @@
 #include <string>
 #include <vector>
 
+#include "rhizo/common/Archive.h"
 #include "rhizo/mesh/Mesh.h"
 
 namespace rhizo {
@@ -85,12 +86,21 @@ public:
   /// points of every contact interface.
   FieldWriter(const std::string& directory, const Mesh& mesh,
               const std::vector<InterfacePoints>& interfaces = {});
+  /// Restart (issue 14): reopens directory/fields.h5 of an earlier run of
+  /// the same mesh with the frames that `state` (written by save()) lists;
+  /// frames the earlier run wrote after it are unlinked. Throws
+  /// CheckpointError if the file lacks a listed frame.
+  FieldWriter(const std::string& directory, const Mesh& mesh, const std::vector<InterfacePoints>& interfaces,
+              ArchiveReader& state);
   ~FieldWriter();
   FieldWriter(const FieldWriter&) = delete;
   FieldWriter& operator=(const FieldWriter&) = delete;
 
   /// Appends a frame, flushes the HDF5 file and rewrites fields.xdmf.
   void write(const FieldFrame& frame);
+  /// The frames written so far (their times, steps and datasets), for a
+  /// checkpoint.
+  void save(ArchiveWriter& ar) const;
 
   /// Paths of the pair (directory/fields.h5, directory/fields.xdmf).
   std::string h5_path() const;

@@ -22,6 +22,9 @@ public:
   /// directories, and writes the header. Throws std::runtime_error naming the
   /// path if it cannot.
   History(const std::string& path, std::vector<std::string> column_names);
+  /// Restart (issue 14): recreates the file at `path` with `text`, the
+  /// header and rows of an earlier run's text(), and appends from there.
+  History(const std::string& path, std::vector<std::string> column_names, const std::string& text);
   ~History();
   History(const History&) = delete;
   History& operator=(const History&) = delete;
@@ -32,12 +35,16 @@ public:
               double wall_seconds);
 
   const std::string& path() const { return path_; }
+  /// Everything written so far, header included (for a checkpoint).
+  const std::string& text() const { return text_; }
   const std::vector<std::string>& column_names() const { return column_names_; }
 
 private:
   std::string path_;
   std::vector<std::string> column_names_;
   std::FILE* file_ = nullptr;  ///< owned; closed by the destructor
+  std::string text_;
+  void open_with(const std::string& text);
 };
 
 }  // namespace rhizo

@@ -18,7 +18,13 @@ namespace rhizo {
 
 class RunOutput {
 public:
-  RunOutput(const Problem& problem, const Communicator& comm, const std::string& directory);
+  /// Creates the output files in `directory`; with `restart` (a checkpoint
+  /// written by save(), positioned at its output part), reopens those of the
+  /// run to restart instead, as they were at the checkpoint.
+  RunOutput(const Problem& problem, const Communicator& comm, const std::string& directory,
+            ArchiveReader* restart = nullptr);
+  /// What the output has written so far (rank 0; other ranks write nothing).
+  void save(ArchiveWriter& ar) const;
 
   /// Writes the t = 0 field frame.
   void write_initial();
@@ -38,7 +44,7 @@ private:
   std::string directory_;
   std::unique_ptr<History> history_;
   std::unique_ptr<FieldWriter> fields_;
-  Json increments_ = Json::array();
+  std::vector<IncrementReport> increments_;  ///< for summary.json's increment_log
   int frames_ = 0;
   int last_field_increment_ = -1;
   IncrementReport last_;

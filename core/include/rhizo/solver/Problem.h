@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "rhizo/common/Archive.h"
 #include "rhizo/common/Communicator.h"
 #include "rhizo/contact/ContactInterface.h"
 #include "rhizo/linalg/LinearSystem.h"
@@ -89,6 +90,19 @@ public:
   void commit();
   /// Restores the last converged state.
   void restore();
+
+  /// Checkpoint (issue 14): the last converged state, displacements, every
+  /// integration point's state and deformation gradient, and every contact
+  /// interface's. load() throws CheckpointError when the archive does not
+  /// fit this problem; renew_linear_system() must follow it (collectively),
+  /// to rebuild the graph on the restored contact patterns.
+  void save(ArchiveWriter& ar) const;
+  void load(ArchiveReader& ar);
+  /// Replaces the linear system by a fresh one on the current graph, with no
+  /// factors or preconditioner kept. Called at each checkpoint, so that the
+  /// run goes on from there exactly as a restart from it does (the reused
+  /// factors, which a restart cannot have, would change the Krylov iterates).
+  void renew_linear_system();
 
   /// Residual vector gathered on every rank (before Dirichlet rows): the
   /// reactions at constrained DOFs. Valid after assemble().

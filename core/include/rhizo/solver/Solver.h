@@ -47,13 +47,38 @@ struct RunReport {
   double failed_time = 0.0;
 };
 
+/// Where the time stepping stands after a converged increment: all that the
+/// next increment's decisions depend on (checkpoint, issue 14).
+struct SolverState {
+  int step = 0;              ///< step of the last converged increment
+  double time = 0.0;
+  int increment = 0;         ///< converged increments so far
+  double dt = 0.0;           ///< the next increment's dt (after growth)
+  double last_dt = 0.0;
+  std::vector<double> last_increment;  ///< u change of the last converged increment of this step (extrapolation)
+  double first_rate = 0.0, last_rate = 0.0;  ///< displacement rates (collapse detection)
+  double force_scale = 0.0;  ///< reference force of the relative Newton test
+  int cutbacks = 0, newton_iterations = 0, linear_iterations = 0;  ///< run totals
+  double wall_seconds = 0.0; ///< of the run so far (a restart goes on counting)
+  bool started = false;      ///< false: nothing converged yet (a fresh run)
+
+  void save(ArchiveWriter& ar) const;
+  void load(ArchiveReader& ar);
+};
+
 class Solver {
 public:
   using Observer = std::function<void(const IncrementReport&)>;
+  /// Called after each converged increment, once the next dt is chosen, with
+  /// the state a restart would continue from.
+  using StateObserver = std::function<void(const SolverState&)>;
 
   Solver(Problem& problem, const Communicator& comm, bool verbose = false);
   /// Runs every step; calls `on_increment` after each converged increment.
-  RunReport run(const Observer& on_increment);
+  /// From `resume` (a checkpoint's state, the Problem already restored to it)
+  /// if given, else from t = 0.
+  RunReport run(const Observer& on_increment, const StateObserver& on_state = {},
+                const SolverState* resume = nullptr);
 
 private:
   /// One Newton solve from the last converged state to time t. Returns true on
