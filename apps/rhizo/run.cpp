@@ -137,7 +137,19 @@ int cmd_run(const Communicator& comm, const Args& all_args) {
   std::unique_ptr<RunOutput> output;
   Restart restart;
   if (restart_dir.empty()) {
-    output = std::make_unique<RunOutput>(problem, comm, model.output.directory);
+    std::string error;
+    try {  // rank 0 creates the directory and the files
+      output = std::make_unique<RunOutput>(problem, comm, model.output.directory);
+    } catch (const std::exception& e) {
+      error = e.what();
+    }
+    error = comm.first_nonempty(error);
+    if (!error.empty()) {
+      if (comm.is_root())
+        std::fprintf(stderr, "%s: error: output directory '%s': %s\n", file.c_str(), model.output.directory.c_str(),
+                     error.c_str());
+      return 2;
+    }
     output->write_initial();
   } else {
     std::string error;

@@ -32,3 +32,13 @@ if(Python3_FOUND)
                    ${CMAKE_CURRENT_BINARY_DIR}/study_pullout_schemes_reduced)
   set_tests_properties(cases.study_pullout_schemes_reduced PROPERTIES LABELS cases TIMEOUT 120)
 endif()
+
+# Reproducible runs (issue 14): two runs of the 3-D n = 4 pull-out (MUMPS
+# with reused factors, the renewal rule deciding when to refactorise) give
+# the same history.csv apart from the wall times.
+if(Python3_FOUND)
+  add_test(NAME cases.pullout_3d_reproducible
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_reproducible.py $<TARGET_FILE:rhizo>
+                   ${PROJECT_SOURCE_DIR}/cases/pullout_3d/pullout_3d.yaml ${CMAKE_CURRENT_BINARY_DIR}/reproducible)
+  set_tests_properties(cases.pullout_3d_reproducible PROPERTIES LABELS cases TIMEOUT 300)
+endif()

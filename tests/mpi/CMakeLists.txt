@@ -29,3 +29,21 @@ if(TARGET rhizo AND RHIZO_FIXTURE_FAULTS_DIR)
                    --out ${CMAKE_CURRENT_BINARY_DIR}/fault_block_serial --set plugin_path=${RHIZO_FIXTURE_FAULTS_DIR})
   set_tests_properties(mpi.plugin_exception_serial PROPERTIES LABELS mpi TIMEOUT 60)
 endif()
+
+# An output directory that cannot be created (here: under a regular file) is
+# an input error, exit 2 on every rank with one message; it used to exit 3
+# serially and hang on 2 ranks (issue 14).
+if(TARGET rhizo)
+  set(unwritable ${CMAKE_CURRENT_SOURCE_DIR}/CMakeLists.txt/out)
+  add_test(NAME mpi.output_directory_cannot_be_created
+           COMMAND sh ${PROJECT_SOURCE_DIR}/tests/plugin_fixture/check_command.sh 2
+                   "error: output directory '.*CMakeLists.txt/out': rank 0: cannot create it: Not a directory"
+                   ${MPIEXEC_EXECUTABLE} --allow-run-as-root --oversubscribe ${MPIEXEC_NUMPROC_FLAG} 2
+                   $<TARGET_FILE:rhizo> run ${PROJECT_SOURCE_DIR}/cases/pullout_axisymmetric/pullout.yaml --out ${unwritable})
+  set_tests_properties(mpi.output_directory_cannot_be_created PROPERTIES LABELS "mpi;errors" PROCESSORS 2 TIMEOUT 60)
+  add_test(NAME error.output_directory_cannot_be_created
+           COMMAND sh ${PROJECT_SOURCE_DIR}/tests/plugin_fixture/check_command.sh 2
+                   "error: output directory '.*CMakeLists.txt/out': cannot create it: Not a directory"
+                   $<TARGET_FILE:rhizo> run ${PROJECT_SOURCE_DIR}/cases/pullout_axisymmetric/pullout.yaml --out ${unwritable})
+  set_tests_properties(error.output_directory_cannot_be_created PROPERTIES LABELS errors TIMEOUT 60)
+endif()

@@ -778,6 +778,10 @@ Mesh mesh_geo(const std::string& path, double size_factor) {
     double factor = 1.0;
     gmsh::option::getNumber("Mesh.MeshSizeFactor", factor);  // the .geo may set its own
     gmsh::option::setNumber("Mesh.MeshSizeFactor", factor * size_factor);
+    // Meshing runs in OpenMP regions, which an exception cannot leave (it
+    // would end the process): let Gmsh record its errors instead of throwing
+    // them (AbortOnError 2, the API's default, throws), and read the last one.
+    gmsh::option::setNumber("General.AbortOnError", 0);
     gmsh::model::mesh::generate(gmsh::model::getDimension());
     std::string error;
     gmsh::logger::getLastError(error);

@@ -34,7 +34,9 @@ RunOutput::RunOutput(const Problem& problem, const Communicator& comm, const std
                      ArchiveReader* restart)
     : problem_(problem), comm_(comm), directory_(directory) {
   if (!comm_.is_root()) return;
-  std::filesystem::create_directories(directory_);
+  std::error_code ec;
+  std::filesystem::create_directories(directory_, ec);
+  if (ec) throw std::runtime_error("cannot create it: " + ec.message());
   const std::string history_path = directory_ + "/history.csv";
   if (!restart) {
     history_ = std::make_unique<History>(history_path, history_names(problem_.model()));
