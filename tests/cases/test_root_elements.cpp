@@ -62,8 +62,58 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(PullVariant{"axisymmetric", RHIZO_CASES_DIR "/pullout_line_element/pullout.yaml", {}},
                       PullVariant{"plane_strain", RHIZO_CASES_DIR "/pullout_line_element/pullout.yaml",
                                   {"problem.geometry=plane_strain"}},
-                      PullVariant{"solid_hex8", RHIZO_CASE_INPUTS "/pullout_line_element_3d.yaml", {}}),
+                      PullVariant{"solid_hex8", RHIZO_CASE_INPUTS "/pullout_line_element_3d.yaml", {}},
+                      // The same roots read from RSML files (issue 16): a SmartRoot-style
+                      // tracing in pixels (2-D) and an MRI-style file in cm (3-D).
+                      PullVariant{"rsml_plane_strain", RHIZO_CASE_INPUTS "/pullout_rsml_2d.yaml", {}},
+                      PullVariant{"rsml_solid_hex8", RHIZO_CASE_INPUTS "/pullout_rsml_3d.yaml", {}}),
     [](const ::testing::TestParamInfo<PullVariant>& info) { return std::string(info.param.name); });
+
+// A root whose radius tapers linearly from 1.5 mm to 0.5 mm (RSML radius
+// function, tests/data/rsml/tapered_3d.rsml): the fully slipping peak is
+// the shear strength times the lateral surface, P = 2 pi (c + mu p_0) int r ds,
+// which the per-point radius must reproduce (segment radii at the cells'
+// middles integrate a linear taper exactly): with the mean radius 1 mm, the
+// peak of the uniform root. Within 1 %.
+TEST(RsmlRoot, TaperedRootPeakIsTheShearStrengthTimesItsSurface) {
+  const CaseResult r = run_case(RHIZO_CASE_INPUTS "/pullout_rsml_3d.yaml",
+                                {"bodies.root.root.rsml=../../data/rsml/tapered_3d.rsml"},
+                                std::string(RHIZO_CASE_OUT) + "/rsml_tapered");
+  ASSERT_EQ(r.report.status, RunStatus::completed) << r.report.message;
+  double peak = 0.0;
+  for (const auto& row : r.history) peak = std::max(peak, row[pull_force]);
+  const double c = 1.0e4, mu = 0.45, p0 = 1.0e4, L = 0.03, mean_radius = 1.0e-3;
+  const double P = 2.0 * std::numbers::pi * (c + mu * p0) * mean_radius * L;
+  EXPECT_NEAR(peak, P, 0.01 * P);
+}
+
+// The root builder on a branched RSML system (tests/data/rsml/tapered_branched_3d.rsml):
+// a lateral joins its parent at the parent's nearest node (one node, not two),
+// a second-order lateral whose first point is a node of its parent shares it,
+// and every segment takes the radius of the file's function at its middle.
+TEST(RsmlRoot, BranchedSystemJoinsLateralsAtTheirParentsNodes) {
+  CaseOptions options;
+  options.overrides = {"bodies.root.root.rsml=../../data/rsml/tapered_branched_3d.rsml",
+                       "bodies.root.root.element_size=1.0", "mesh.generate.0.origin=[-0.01, -0.04, -0.01]",
+                       "mesh.generate.0.size=[0.02, 0.04, 0.02]"};
+  options.output_directory = std::string(RHIZO_CASE_OUT) + "/rsml_branched";
+  const Model model = read_case(RHIZO_CASE_INPUTS "/pullout_rsml_3d.yaml", options);
+  const Body* root = nullptr;
+  for (const Body& b : model.bodies)
+    if (b.is_root()) root = &b;
+  ASSERT_NE(root, nullptr);
+  const RootSpec& spec = *root->root;
+  EXPECT_EQ(spec.nodes.size(), 8u) << "4 on the tap root, 3 on the lateral, 1 on the second-order lateral";
+  ASSERT_EQ(spec.segments.size(), 7u);
+  ASSERT_EQ(spec.segment_radius.size(), 7u);
+  const double expected[7] = {4.0 / 3.0e3, 1.0e-3, 2.0 / 3.0e3, 0.4e-3, 0.375e-3, 0.325e-3, 0.2e-3};
+  for (int s = 0; s < 7; ++s) EXPECT_NEAR(spec.radius_of(s), expected[s], 1e-15) << "segment " << s;
+  // The lateral's first segment starts at the tap root's node at y = -10 mm.
+  const Vec3& joint = model.mesh.nodes[static_cast<std::size_t>(spec.segments[3][0])];
+  EXPECT_NEAR((joint - Vec3(0.0, -0.01, 0.0)).norm(), 0.0, 1e-15);
+  EXPECT_EQ(spec.segments[3][0], spec.segments[0][1]);
+  EXPECT_EQ(model.mesh.node_sets.at("root_tips").size(), 3u) << "the tap root's tip and both laterals' tips";
+}
 
 enum BeamColumn { tip_force, tip_uy, tip_ux };
 

@@ -89,9 +89,10 @@ void ContactInterface::build_embedded_topology() {
   slave_area_.assign(static_cast<std::size_t>(ns), 0.0);
   slave_tangent_.assign(static_cast<std::size_t>(ns), Vec3::Zero());
   slave_normal_.assign(static_cast<std::size_t>(ns), Vec3::Zero());
-  const double perimeter = 2.0 * std::numbers::pi * root.radius;
   h_slave_ = 0.0;
-  for (const auto& seg : root.segments) {
+  for (std::size_t s = 0; s < root.segments.size(); ++s) {
+    const auto& seg = root.segments[s];
+    const double perimeter = 2.0 * std::numbers::pi * root.radius_of(static_cast<int>(s));
     const Vec3 d = mesh.nodes[seg[1]] - mesh.nodes[seg[0]];
     const double L = d.norm();
     h_slave_ += L / static_cast<double>(root.segments.size());

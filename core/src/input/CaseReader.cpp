@@ -16,6 +16,7 @@
 #include "rhizo/input/MapReader.h"
 #include "rhizo/input/ParameterInput.h"
 #include "rhizo/mesh/Generators.h"
+#include "rhizo/mesh/Rsml.h"
 #include "rhizo/mesh/Gmsh.h"
 #include "rhizo/mesh/MeshCheck.h"
 #include "rhizo/plugin/PluginManager.h"
@@ -447,6 +448,96 @@ std::optional<int> component_index(const std::string& c) {
   return std::nullopt;
 }
 
+/// `rsml: FILE` or `rsml: {file: FILE, origin: [x, y(, z)], flip_y: bool}` of
+/// a root body (issue 16): the file's roots as polylines with the radius at
+/// each point (none if `uniform_radius`: the body's `radius` replaces them).
+/// A lateral's polyline starts at its parent's nearest node (Rsml.h), so the
+/// builder joins the two there. The file's first point (the base of its
+/// first root) is placed at `origin`; a 2-D file's y axis points down (image
+/// rows, as SmartRoot writes) and is flipped unless `flip_y: false`.
+void read_rsml_root(const std::string& file, MapReader& r, Geometry geometry, int dim, bool uniform_radius,
+                    std::vector<std::vector<Vec3>>& polylines, std::vector<std::vector<double>>& point_radius,
+                    Diagnostics& diag) {
+  const YAML::Node node = r.get("rsml");
+  std::string name;
+  Vec3 origin = Vec3::Zero();
+  std::optional<bool> flip;
+  YAML::Node at = node;
+  if (node.IsScalar()) {
+    name = node.as<std::string>();
+  } else {
+    MapReader m(file, node, r.object() + " rsml", diag);
+    name = m.text("file", std::nullopt, true).value_or("");
+    if (YAML::Node o = m.get("origin")) {
+      bool ok = o.IsSequence() && static_cast<int>(o.size()) == dim;
+      for (int c = 0; ok && c < dim; ++c) ok = MapReader::to_double(o[static_cast<std::size_t>(c)], origin[c]);
+      if (!ok) m.error(o, "'origin' must be a point [x, y" + std::string(dim == 3 ? ", z" : "") + "]");
+    }
+    if (m.has("flip_y")) flip = m.flag("flip_y", true);
+    at = m.get("file") ? m.get("file") : node;
+    m.finish();
+  }
+  if (name.empty()) return;
+  fs::path path = name;
+  if (path.is_relative()) path = fs::path(file).parent_path() / path;
+  RsmlSystem sys;
+  try {
+    sys = read_rsml(path.string());
+  } catch (const MeshError& e) {
+    r.error(at, e.what());
+    return;
+  }
+  if (geometry == Geometry::axisymmetric) {
+    r.error(at, "an RSML root system needs geometry plane_strain (a 2-D file) or solid (a 3-D file)");
+    return;
+  }
+  if (sys.dim != dim) {
+    r.error(at, path.string() + " is a " + std::to_string(sys.dim) + "-D root system (its points have " +
+                    (sys.dim == 3 ? "x, y and z" : "x and y only") + "), the problem is " + std::to_string(dim) +
+                    "-D; a 2-D tracing makes a plane-strain root, a 3-D one a root in geometry: solid");
+    return;
+  }
+  if (!uniform_radius)
+    for (const RsmlRoot& root : sys.roots)
+      if (root.radius.empty()) {
+        r.error(at, path.string() + ": root '" + root.id + "' has no diameter or radius function; give 'radius' "
+                                     "(one value for every root)");
+        return;
+      }
+  const bool flip_y = flip.value_or(dim == 2);
+  const Vec3 base = sys.roots.front().points.front();
+  const auto place = [&](Vec3 X) {
+    X -= base;
+    if (flip_y) X[1] = -X[1];
+    X += origin;
+    if (dim == 2) X[2] = 0.0;
+    return X;
+  };
+  std::vector<std::vector<Vec3>> placed(sys.roots.size());
+  for (std::size_t k = 0; k < sys.roots.size(); ++k)
+    for (const Vec3& X : sys.roots[k].points) placed[k].push_back(place(X));
+  for (std::size_t k = 0; k < sys.roots.size(); ++k) {
+    const RsmlRoot& root = sys.roots[k];
+    std::vector<Vec3> pts;
+    std::vector<double> radius;
+    if (root.parent >= 0) {  // from the parent's node: the same coordinates, so one node
+      const Vec3& P = placed[static_cast<std::size_t>(root.parent)][static_cast<std::size_t>(root.parent_node)];
+      if (P != placed[k].front()) {
+        pts.push_back(P);
+        if (!uniform_radius) radius.push_back(root.radius.front());
+      }
+    }
+    for (std::size_t i = 0; i < placed[k].size(); ++i) {
+      if (!pts.empty() && placed[k][i] == pts.back()) continue;  // a point traced twice
+      pts.push_back(placed[k][i]);
+      if (!uniform_radius) radius.push_back(root.radius[i]);
+    }
+    if (pts.size() < 2) continue;
+    polylines.push_back(std::move(pts));
+    if (!uniform_radius) point_radius.push_back(std::move(radius));
+  }
+}
+
 /// A root body's `root:` map (issue 5): polylines (or a Gmsh 1-D group)
 /// cut into 2-node elements through new mesh nodes, appended to the mesh.
 /// Vertices given twice (exactly the same coordinates) are one node, so
@@ -460,7 +551,10 @@ std::optional<RootSpec> read_root(const std::string& file, const YAML::Node& nod
   RootSpec root;
   const std::size_t before = diag.size();
   const int dim = mesh.dim;
-  root.radius = r.real("radius", std::nullopt, Range::greater_than(0.0), true).value_or(0.0);
+  const bool has_rsml = r.has("rsml");
+  // An RSML root system brings its own radii (its diameter function); a
+  // `radius` then replaces them by one value.
+  root.radius = r.real("radius", std::nullopt, Range::greater_than(0.0), !has_rsml).value_or(0.0);
   root.young_modulus = r.real("young_modulus", std::nullopt, Range::greater_than(0.0), true).value_or(0.0);
   const auto element = r.text("element", "truss", false, {"truss", "beam"});
   root.element = element && *element == "beam" ? RootSpec::Element::beam : RootSpec::Element::truss;
@@ -471,11 +565,15 @@ std::optional<RootSpec> read_root(const std::string& file, const YAML::Node& nod
   if (root.element == RootSpec::Element::beam && geometry != Geometry::plane_strain)
     r.error(r.get("element"), "'element: beam' is implemented in 2-D plane strain only (a rotation-free beam); "
                               "use 'element: truss' for axisymmetric or 3-D roots");
-  // The polylines: lists of points, or one Gmsh 1-D physical group.
+  // The polylines: lists of points, one Gmsh 1-D physical group, or an
+  // RSML file; with the radius at each point where the file gives it.
   std::vector<std::vector<Vec3>> polylines;
+  std::vector<std::vector<double>> point_radius;
   const bool has_poly = r.has("polylines"), has_line = r.has("line");
-  if (has_poly == has_line) {
-    r.error_here("give exactly one of 'polylines: [[[x, y], ...], ...]' or 'line: GMSH_1D_GROUP'");
+  if (static_cast<int>(has_poly) + static_cast<int>(has_line) + static_cast<int>(has_rsml) != 1) {
+    r.error_here("give exactly one of 'polylines: [[[x, y], ...], ...]', 'line: GMSH_1D_GROUP' or 'rsml: FILE'");
+  } else if (has_rsml) {
+    read_rsml_root(file, r, geometry, dim, root.radius > 0.0, polylines, point_radius, diag);
   } else if (has_line) {
     const auto name = r.text("line", std::nullopt, true);
     if (name && mesh_ok) {
@@ -575,6 +673,10 @@ std::optional<RootSpec> read_root(const std::string& file, const YAML::Node& nod
         const int next = c == n_cells ? node_at(pts[k], true) : node_at(pts[k - 1] + (static_cast<double>(c) / n_cells) * d, false);
         const int seg = static_cast<int>(root.segments.size());
         root.segments.push_back({prev, next});
+        if (!point_radius.empty()) {  // linear along the polyline, at the cell's middle
+          const double w = (c - 0.5) / n_cells;
+          root.segment_radius.push_back((1.0 - w) * point_radius[i][k - 1] + w * point_radius[i][k]);
+        }
         for (int n : {prev, next}) {
           auto& segs = node_segments[static_cast<std::size_t>(local_of[n])];
           // Bending continuity: within the polyline, with the previous
@@ -584,6 +686,7 @@ std::optional<RootSpec> read_root(const std::string& file, const YAML::Node& nod
             const bool first_of_polyline = k == 1 && c == 1;
             const int s0 = n == prev && !first_of_polyline ? seg - 1 : segs.front();
             add_hinge(other(s0, n), n, other(seg, n));
+            root.hinges.back().radius = 0.5 * (root.radius_of(s0) + root.radius_of(seg));
           }
           segs.push_back(seg);
         }
@@ -612,6 +715,7 @@ std::optional<RootSpec> read_root(const std::string& file, const YAML::Node& nod
     h.clamp = mesh.nodes[static_cast<std::size_t>(c)] - mesh.nodes[static_cast<std::size_t>(best)];
     h.length = 0.5 * h.clamp.norm();
     h.reference_angle = 0.0;
+    h.radius = root.radius_of(segs[0]);
     root.hinges.push_back(h);
   }
   // Axisymmetry: a root is a line on the axis (a ring or cone is not a root).

@@ -328,7 +328,7 @@ Status Problem::assemble(int step, double time, double dt) {
         worst = std::max(worst, worst_code(Status::inadmissible));
         continue;
       }
-      truss_element(X.data(), ue_.data(), d, root.young_modulus * root.area(), Ke_.data(), Re_.data());
+      truss_element(X.data(), ue_.data(), d, root.young_modulus * root.area(re.index), Ke_.data(), Re_.data());
       system_->add(std::span<const long long>(dofs_.data(), 2 * d), std::span<const double>(Ke_.data(), 4 * d * d),
                    std::span<const double>(Re_.data(), 2 * d));
     } else {
@@ -337,7 +337,7 @@ Status Problem::assemble(int step, double time, double dt) {
       const int n = h.a < 0 ? 2 : 3;
       gather(h.a < 0 ? nodes + 1 : nodes, n, X.data());
       bending_hinge_2d(X.data(), ue_.data(), n, h.a < 0 ? h.clamp : Vec3::Zero(),
-                       root.young_modulus * root.second_moment(), h.length, h.reference_angle, Ke_.data(), Re_.data());
+                       root.young_modulus * root.second_moment(h.radius), h.length, h.reference_angle, Ke_.data(), Re_.data());
       system_->add(std::span<const long long>(dofs_.data(), n * d), std::span<const double>(Ke_.data(), n * n * d * d),
                    std::span<const double>(Re_.data(), n * d));
     }

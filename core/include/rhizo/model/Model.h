@@ -76,10 +76,21 @@ struct RootSpec {
     Vec3 clamp = Vec3::Zero();
     double length = 0.0;        ///< reference length the hinge's curvature is averaged over [m]
     double reference_angle = 0.0;  ///< turning angle in the reference configuration [rad]
+    double radius = 0.0;        ///< of the cross-section at the hinge (the mean of its segments') [m]
   };
   std::vector<Hinge> hinges;
-  double area() const { return 3.14159265358979323846 * radius * radius; }
-  double second_moment() const { return 0.25 * 3.14159265358979323846 * radius * radius * radius * radius; }
+  /// Radius of each segment [m] (an RSML root's varies along it); empty:
+  /// every segment has `radius`.
+  std::vector<double> segment_radius;
+  double radius_of(int segment) const {
+    return segment_radius.empty() ? radius : segment_radius[static_cast<std::size_t>(segment)];
+  }
+  /// Cross-section area and second moment of a segment (solid circle).
+  double area(int segment) const {
+    const double r = radius_of(segment);
+    return 3.14159265358979323846 * r * r;
+  }
+  double second_moment(double r) const { return 0.25 * 3.14159265358979323846 * r * r * r * r; }
 };
 
 struct Body {
