@@ -42,3 +42,35 @@ if(Python3_FOUND)
                    ${PROJECT_SOURCE_DIR}/cases/pullout_3d/pullout_3d.yaml ${CMAKE_CURRENT_BINARY_DIR}/reproducible)
   set_tests_properties(cases.pullout_3d_reproducible PROPERTIES LABELS cases TIMEOUT 300)
 endif()
+
+# The headline claims under test (issue 14).
+if(Python3_FOUND)
+  # The 3-D pull-out against its axisymmetric twin, on 1 and 2 ranks.
+  add_test(NAME cases.pullout_3d_against_axisymmetric_twin
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_pullout_3d_twin.py $<TARGET_FILE:rhizo>
+                   ${PROJECT_SOURCE_DIR}/cases/pullout_3d/pullout_3d.yaml
+                   ${PROJECT_SOURCE_DIR}/cases/pullout_3d/axisymmetric_same_data.yaml
+                   ${CMAKE_CURRENT_BINARY_DIR}/pullout_3d_twin ${MPIEXEC_EXECUTABLE})
+  set_tests_properties(cases.pullout_3d_against_axisymmetric_twin PROPERTIES LABELS "cases;mpi" PROCESSORS 2 TIMEOUT 300)
+  # Cost proxies: REGRESSION bounds (recorded counts of this code, loosened
+  # by about 20 %; docs/verification.md "Regressions"), machine-independent.
+  # Recorded at 1ded7a6: 3-D n = 4: 12 increments, 49 Newton iterations,
+  # 2 factorisations, 0 cut-backs; flagship: 21, 79, 0.
+  add_test(NAME cases.cost_pullout_3d_regression
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_cost.py $<TARGET_FILE:rhizo>
+                   ${PROJECT_SOURCE_DIR}/cases/pullout_3d/pullout_3d.yaml ${CMAKE_CURRENT_BINARY_DIR}/cost_pullout_3d
+                   newton_iterations<=60 factorisations<=4 cutbacks<=1 increments<=14)
+  add_test(NAME cases.cost_flagship_regression
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_cost.py $<TARGET_FILE:rhizo>
+                   ${PROJECT_SOURCE_DIR}/cases/pullout_axisymmetric/pullout.yaml ${CMAKE_CURRENT_BINARY_DIR}/cost_flagship
+                   newton_iterations<=95 cutbacks<=1 increments<=24)
+  set_tests_properties(cases.cost_pullout_3d_regression cases.cost_flagship_regression PROPERTIES LABELS cases TIMEOUT 300)
+endif()
+if(MPIEXEC_EXECUTABLE AND Python3_FOUND)
+  # Serial against 2 ranks with plasticity (modified Cam-clay footing).
+  add_test(NAME mpi.serial_equals_parallel_plastic
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/compare_parallel.py
+                   ${MPIEXEC_EXECUTABLE} $<TARGET_FILE:rhizo> ${PROJECT_SOURCE_DIR}/cases/clay_footing/input.yaml
+                   ${CMAKE_CURRENT_BINARY_DIR}/parallel_plastic)
+  set_tests_properties(mpi.serial_equals_parallel_plastic PROPERTIES LABELS "mpi;cases" PROCESSORS 2 TIMEOUT 300)
+endif()

@@ -1,9 +1,14 @@
 #!/usr/bin/env python3
 """Runs one case serially and on 2 MPI ranks; the history columns must agree
-to solver tolerance (relative 1e-8 of each column's scale)."""
+to TOLERANCE relative to each column's scale (default 1e-13: the measured
+differences are 4e-15 for tests/cases/inputs/parallel_block.yaml and 1e-14
+for cases/clay_footing, at the round-off of the direct solves).
+
+usage: compare_parallel.py MPIEXEC RHIZO CASE WORK [TOLERANCE]"""
 import csv, os, subprocess, sys
 
 mpiexec, rhizo, case, work = sys.argv[1:5]
+tolerance = float(sys.argv[5]) if len(sys.argv) > 5 else 1e-13
 
 def run(ranks):
     out = os.path.join(work, f"np{ranks}")
@@ -25,4 +30,4 @@ for col in serial[0]:
     for a, b in zip(serial, parallel):
         worst = max(worst, abs(float(a[col]) - float(b[col])) / scale)
 print(f"largest relative difference serial vs 2 ranks: {worst:.3e}")
-sys.exit(0 if worst < 1e-8 else 1)
+sys.exit(0 if worst <= tolerance else 1)
