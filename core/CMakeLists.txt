@@ -59,3 +59,9 @@ install(TARGETS rhizo_sdk EXPORT rhizoTargets
 install(DIRECTORY include/rhizo/sdk DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/rhizo)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/include/rhizo/sdk/Version.h
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/rhizo/sdk)
+
+if(RHIZO_FUZZ)  # libFuzzer coverage (tests/fuzz/README.md)
+  foreach(lib rhizo_sdk rhizo_linalg rhizo_core)
+    target_compile_options(${lib} PRIVATE ${RHIZO_FUZZ_COVERAGE})
+  endforeach()
+endif()

@@ -141,6 +141,7 @@ bool read_mesh(const std::string& file, const YAML::Node& node, Geometry geometr
     diag.error(location_of(file, node), "missing required section 'mesh' (give 'file' or 'generate')");
     return false;
   }
+  if (!r.valid()) return false;  // not a mapping: reported
   const bool has_file = r.has("file"), has_gen = r.has("generate");
   const double size_factor = r.real("size_factor", 1.0, Range::greater_than(0.0)).value_or(1.0);
   bool ok = true;
@@ -248,6 +249,21 @@ bool read_mesh(const std::string& file, const YAML::Node& node, Geometry geometr
           }
           if ((*cells)[k] < 1 || (*cells)[k] != std::floor((*cells)[k])) {
             g.error(g.get("cells"), "'cells' entries must be positive integers");
+            ok = false;
+          }
+        }
+        // A bound on the block's size, far above what one machine can solve
+        // (the 1M-DOF benchmark has 343k cells), so that a typo is an error
+        // and not an exhausted memory (found by fuzz_case_reader, issue 14).
+        constexpr double kMaxCells = 1.0e7;
+        if (ok) {
+          double total = 1.0;
+          for (std::size_t k = 0; k < n; ++k) total *= (*cells)[k];
+          if (total > kMaxCells) {
+            std::ostringstream os;
+            os << "'cells' asks for " << total << " cells; a generated block has at most " << kMaxCells
+               << " (mesh larger domains with Gmsh, mesh.file)";
+            g.error(g.get("cells"), os.str());
             ok = false;
           }
         }
@@ -667,8 +683,13 @@ std::optional<RootSpec> read_root(const std::string& file, const YAML::Node& nod
         r.error(r.get("polylines") ? r.get("polylines") : node, os.str());
         return std::nullopt;
       }
-      const int n_cells = has_size ? std::max(1, static_cast<int>(std::ceil(d.norm() / element_size - 1e-9)))
-                                   : cells_per_segment;
+      const double wanted = has_size ? std::ceil(d.norm() / element_size - 1e-9) : cells_per_segment;
+      if (!(wanted <= 1.0e6)) {
+        r.error(r.get(has_size ? "element_size" : "cells_per_segment"),
+                "polyline " + std::to_string(i + 1) + " would have more than 1,000,000 elements in one segment");
+        return std::nullopt;
+      }
+      const int n_cells = std::max(1, static_cast<int>(wanted));
       for (int c = 1; c <= n_cells; ++c) {
         const int next = c == n_cells ? node_at(pts[k], true) : node_at(pts[k - 1] + (static_cast<double>(c) / n_cells) * d, false);
         const int seg = static_cast<int>(root.segments.size());
@@ -783,7 +804,10 @@ static Model read_case_impl(const std::string& path, const CaseOptions& options,
     throw InputError(diag);
   }
   if (!root.IsMap()) {
-    diag.error(location_of(file, root), "a case file is a mapping with the sections problem, mesh, bodies, ...");
+    SourceLocation at = location_of(file, root);
+    if (at.line == 0) at = {file, 1, 1};  // an empty document has no mark
+    diag.error(at, std::string(root.IsNull() ? "the file holds no YAML mapping; " : "") +
+                       "a case file is a mapping with the sections problem, mesh, bodies, ...");
     throw InputError(diag);
   }
 
@@ -800,6 +824,18 @@ static Model read_case_impl(const std::string& path, const CaseOptions& options,
     model.resolved_input = em.c_str();
   }
 
+  // A section written with no value ("mesh:" and nothing after it) is a null
+  // node without a position of its own: report it at its key, then read on
+  // as if it were absent.
+  {
+    std::vector<std::string> empty;
+    for (const auto& kv : root)
+      if (kv.second.IsNull() && kv.first.IsScalar()) {
+        diag.error(location_of(file, kv.first), "section '" + kv.first.Scalar() + "' is empty");
+        empty.push_back(kv.first.Scalar());
+      }
+    for (const std::string& k : empty) root.remove(k);
+  }
   MapReader top(file, root, "", diag);
 
   // 3. Plugins: plugin_path entries (relative to the case file), then defaults.
@@ -848,7 +884,9 @@ static Model read_case_impl(const std::string& path, const CaseOptions& options,
   }
 
   // 5. mesh:
-  const bool mesh_ok = read_mesh(file, top.get("mesh"), model.geometry, model.mesh, diag);
+  bool mesh_ok = false;
+  if (top.has("mesh")) mesh_ok = read_mesh(file, top.get("mesh"), model.geometry, model.mesh, diag);
+  else top.error_here("missing required section 'mesh' (give 'file' or 'generate')");
   const YAML::Node mesh_node = top.get("mesh");
   const std::vector<std::string> block_names = model.mesh.block_names();
   std::vector<std::string> boundary_names = model.mesh.boundary_names();

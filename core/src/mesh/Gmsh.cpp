@@ -668,7 +668,9 @@ Mesh build_mesh(const MshFile& msh, const std::string& file) {
 
   // Groups become blocks, side sets, node sets and lines; groups of one name
   // and dimension are united.
-  for (const auto& [g, name] : groups) {
+  for (const auto& group : groups) {
+    const auto& g = group.first;
+    const std::string& name = group.second;  // not a structured binding: lambdas below capture it (clang 14)
     const int dim = g.first;
     if (dim > mesh.dim) continue;  // e.g. a Physical Volume that was not meshed
     static const ByType no_elements;

@@ -25,16 +25,17 @@ namespace rhizo {
 class MapReader {
 public:
   MapReader(const std::string& file, const YAML::Node& node, std::string object, Diagnostics& diag)
-      : file_(file), node_(node), object_(std::move(object)), diag_(diag) {
+      : file_(file), node_(node), where_(node), object_(std::move(object)), diag_(diag) {
     if (node_ && !node_.IsMap()) {
       error(node_, "expected a mapping of keys to values");
-      node_ = YAML::Node();
+      node_.reset();  // rebinds (assignment would overwrite the document's node, and where_ with it)
+      valid_ = false;  // a default node is defined (null): the flag says it
     }
   }
 
   const std::string& object() const { return object_; }
   YAML::Node node() const { return node_; }
-  bool valid() const { return static_cast<bool>(node_); }
+  bool valid() const { return valid_ && static_cast<bool>(node_); }
   bool has(const std::string& key) { return static_cast<bool>(get(key)); }
   /// The value of `key`, or an undefined node (false in a test) if absent.
   /// Const lookups only: a non-const yaml-cpp operator[] would insert the key.
@@ -48,8 +49,11 @@ public:
     return empty;
   }
 
+  /// At `at`; where `at` has no position (a missing key), at this mapping.
   void error(const YAML::Node& at, const std::string& msg) {
-    diag_.error(location_of(file_, at), object_.empty() ? msg : object_ + ": " + msg);
+    SourceLocation where = location_of(file_, at);
+    if (where.line == 0) where = location_of(file_, where_);
+    diag_.error(where, object_.empty() ? msg : object_ + ": " + msg);
   }
   void error_here(const std::string& msg) { error(node_, msg); }
 
@@ -150,6 +154,8 @@ public:
 private:
   std::string file_;
   YAML::Node node_;
+  YAML::Node where_;  ///< the node as given, for the position of errors about it
+  bool valid_ = true;
   std::string object_;
   Diagnostics& diag_;
   std::set<std::string> known_;
