@@ -1,5 +1,6 @@
 #include "rhizo/output/RunOutput.h"
 
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 
@@ -65,7 +66,22 @@ RunOutput::RunOutput(const Problem& problem, const Communicator& comm, const std
   }
   if (!increments_.empty()) last_ = increments_.back();
   history_ = std::make_unique<History>(history_path, history_names(problem_.model()), text);
-  fields_ = std::make_unique<FieldWriter>(directory_, problem_.model().mesh, interface_points(problem_), ar);
+  try {
+    fields_ = std::make_unique<FieldWriter>(directory_, problem_.model().mesh, interface_points(problem_), ar);
+  } catch (const std::exception& e) {
+    // HDF5 has no journal: a run killed while it wrote a frame can leave
+    // fields.h5 unreadable. The state is in the checkpoint, so the run goes
+    // on, with a new fields.h5 from the restart on; the damaged file is kept.
+    const std::string h5 = directory_ + "/fields.h5";
+    std::error_code ec;
+    std::filesystem::rename(h5, h5 + ".damaged", ec);
+    std::fprintf(stderr,
+                 "rhizo: warning: %s; it is kept as %s.damaged, and a new fields.h5 holds the frames from the restart "
+                 "on\n",
+                 e.what(), h5.c_str());
+    fields_ = std::make_unique<FieldWriter>(directory_, problem_.model().mesh, interface_points(problem_));
+    frames_ = 0;
+  }
 }
 
 void RunOutput::save(ArchiveWriter& ar) const {
@@ -223,12 +239,15 @@ void RunOutput::on_increment(const IncrementReport& inc) {
   if (want_fields) frame = field_frame(inc.increment, inc.time);
   last_ = inc;
   if (!comm_.is_root()) return;
-  history_->append(inc.increment, inc.time, values, inc.newton_iterations, inc.wall_seconds);
+  // The field frame before the history row: a row on disk then means its
+  // frame is flushed too (fields.h5 is not crash-safe while a frame is being
+  // written; see the restart constructor).
   if (want_fields) {
     fields_->write(frame);
     ++frames_;
     last_field_increment_ = inc.increment;
   }
+  history_->append(inc.increment, inc.time, values, inc.newton_iterations, inc.wall_seconds);
   increments_.push_back(inc);
 }
 
