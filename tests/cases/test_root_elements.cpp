@@ -74,7 +74,7 @@ INSTANTIATE_TEST_SUITE_P(
 // the shear strength times the lateral surface, P = 2 pi (c + mu p_0) int r ds,
 // which the per-point radius must reproduce (segment radii at the cells'
 // middles integrate a linear taper exactly): with the mean radius 1 mm, the
-// peak of the uniform root. Within 1 %.
+// peak of the uniform root. Measured 6e-9 relative; asserted 1e-7.
 TEST(RsmlRoot, TaperedRootPeakIsTheShearStrengthTimesItsSurface) {
   const CaseResult r = run_case(RHIZO_CASE_INPUTS "/pullout_rsml_3d.yaml",
                                 {"bodies.root.root.rsml=../../data/rsml/tapered_3d.rsml"},
@@ -84,7 +84,7 @@ TEST(RsmlRoot, TaperedRootPeakIsTheShearStrengthTimesItsSurface) {
   for (const auto& row : r.history) peak = std::max(peak, row[pull_force]);
   const double c = 1.0e4, mu = 0.45, p0 = 1.0e4, L = 0.03, mean_radius = 1.0e-3;
   const double P = 2.0 * std::numbers::pi * (c + mu * p0) * mean_radius * L;
-  EXPECT_NEAR(peak, P, 0.01 * P);
+  EXPECT_NEAR(peak, P, 1e-7 * P);
 }
 
 // The root builder on a branched RSML system (tests/data/rsml/tapered_branched_3d.rsml):

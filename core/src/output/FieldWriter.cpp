@@ -340,6 +340,20 @@ struct FieldWriter::Impl {
   void write_mesh(const Mesh& mesh);
   void write_interfaces(const Mesh& mesh);
   void write_xdmf() const;
+  /// Runs `fill` on the newly opened file, flushes it and writes the .xdmf;
+  /// on any error closes the file and rethrows.
+  template <class Fill>
+  void finish_opening(Fill fill) {
+    try {
+      fill();
+      if (H5Fflush(file, H5F_SCOPE_GLOBAL) < 0) hdf5_failure(h5_path, "flush");
+      write_xdmf();
+    } catch (...) {
+      H5Fclose(file);
+      file = -1;
+      throw;
+    }
+  }
 };
 
 void FieldWriter::Impl::setup(const std::string& dir, const Mesh& mesh, const std::vector<InterfacePoints>& interfaces) {
@@ -425,17 +439,11 @@ FieldWriter::FieldWriter(const std::string& directory, const Mesh& mesh,
   Handle fapl(file_access_without_locking(), H5Pclose);
   m.file = H5Fcreate(m.h5_path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl.get());
   if (m.file < 0) hdf5_failure(m.h5_path, "create the file (is the directory writable?)");
-  try {
+  m.finish_opening([&] {
     m.write_mesh(mesh);
     m.write_interfaces(mesh);
     Handle frames(create_group(m.file, "frames", m.h5_path, "/frames"), H5Gclose);
-    if (H5Fflush(m.file, H5F_SCOPE_GLOBAL) < 0) hdf5_failure(m.h5_path, "flush");
-    m.write_xdmf();
-  } catch (...) {
-    H5Fclose(m.file);
-    m.file = -1;
-    throw;
-  }
+  });
 }
 
 namespace {
@@ -512,7 +520,7 @@ FieldWriter::FieldWriter(const std::string& directory, const Mesh& mesh, const s
   Handle fapl(file_access_without_locking(), H5Pclose);
   m.file = H5Fopen(m.h5_path.c_str(), H5F_ACC_RDWR, fapl.get());
   if (m.file < 0) throw CheckpointError(m.h5_path + ": cannot reopen the field file of the run to restart");
-  try {
+  m.finish_opening([&] {
     // Every listed dataset must be there; frames written after the
     // checkpoint are unlinked (their space is not reclaimed: h5repack does).
     for (const FrameRecord& f : m.frames) {
@@ -542,13 +550,7 @@ FieldWriter::FieldWriter(const std::string& directory, const Mesh& mesh, const s
     }
     for (const std::string& name : later)
       if (H5Ldelete(frames.get(), name.c_str(), H5P_DEFAULT) < 0) hdf5_failure(m.h5_path, "unlink /frames/" + name);
-    if (H5Fflush(m.file, H5F_SCOPE_GLOBAL) < 0) hdf5_failure(m.h5_path, "flush");
-    m.write_xdmf();
-  } catch (...) {
-    H5Fclose(m.file);
-    m.file = -1;
-    throw;
-  }
+  });
 }
 
 FieldWriter::~FieldWriter() {
