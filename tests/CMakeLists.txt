@@ -16,6 +16,17 @@ target_compile_definitions(rhizo_unit_tests PRIVATE
   RHIZO_BUILD_PLUGIN_DIR="${RHIZO_BUILD_PLUGIN_DIR}")
 gtest_discover_tests(rhizo_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 
+# A python3 that has h5py (Debian's python3-h5py), for the checks that read
+# fields.h5; empty if none, and those checks are not registered.
+set(RHIZO_H5PY_PYTHON "")
+foreach(candidate /usr/bin/python3 python3)
+  execute_process(COMMAND ${candidate} -c "import h5py" RESULT_VARIABLE rc OUTPUT_QUIET ERROR_QUIET)
+  if(rc EQUAL 0)
+    set(RHIZO_H5PY_PYTHON ${candidate})
+    break()
+  endif()
+endforeach()
+
 foreach(sub contract errors cases output point plugin_fixture plugin_sdk restart)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${sub}/CMakeLists.txt)
     add_subdirectory(${sub})

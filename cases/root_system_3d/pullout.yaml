@@ -20,7 +20,7 @@ bodies:
     root: {rsml: lupin_4d.rsml, young_modulus: 5.0e7, element: truss}
 interfaces:
   root_soil:
-    scheme: {type: line_element, slave: root, master: soil, confining_pressure: 1.0e4}
+    scheme: {type: line_element, slave: root, master: soil, pressure: constant, confining_pressure: 1.0e4}
     law: {model: mohr_coulomb, friction_coefficient: 0.45, cohesion: 2.0e3}
 boundary_conditions:
   - {boundary: base, displacement: {x: 0, y: 0, z: 0}}

@@ -30,7 +30,7 @@ study:
            match_tolerance: 0.05}   # the root surface is 1 um outside the hole: within 5 % of a cell
         - {type: nts, slave: root_surface, master: hole, normal_penalty: 1.0e10, tangential_penalty: 1.0e8}
         - {type: nts_stabilised, slave: root_surface, master: hole, normal_penalty: 1.0e10, tangential_penalty: 1.0e8}
-        - {type: line_element, slave: root, master: soil, confining_pressure: 8331.9,
+        - {type: line_element, slave: root, master: soil, pressure: constant, confining_pressure: 8331.9,
            normal_penalty: 1.0e10, tangential_penalty: 1.0e8}
     # Cells along the root, the same for the root and the soil (a conforming
     # interface); '?' keys are set where the base case has them.

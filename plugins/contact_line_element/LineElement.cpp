@@ -12,11 +12,22 @@
 //   w = (x_s - X_s) - (x_bar - X_bar),   dw = w - w_old (over the step):
 //
 //   axial slip      dg_T = t . dw                   (the law's tangential slip)
-//   normal gap      g_N  = -p_0 / eps_N             (constant: the law sees the
-//                                                    confining pressure p_0)
+//   normal gap      g_N  = -p_0 / eps_N             (the law sees the confining
+//                                                    pressure p_0, below)
 //   lateral tie     g_tie,k = n_k . w = 0           (a bilateral penalty spring
 //                                                    eps_N, applied by the host)
 //
+// The confining pressure p_0 is, with `pressure: soil` (the default), the
+// soil's normal stress on the root's lateral surface averaged around its
+// perimeter, from the soil stress sigma at the node at the start of the step
+// (ContactSurfaces::slave_stress, the host's patch fit): the mean of
+// -n . sigma . n over the unit normals n perpendicular to t,
+//   p_0 = -(tr sigma - t . sigma . t) / 2,  clamped at 0 in tension,
+// (the two lateral directions in 3-D; in plane strain the in-plane normal and
+// e_z; in axisymmetry, a root on the axis, (sigma_rr + sigma_thth)/2). It is
+// lagged by one increment, so the step's equations keep an exact tangent; it
+// follows a k0 state with depth, the soil's plasticity and anything else that
+// changes its stress. With `pressure: constant` it is `confining_pressure`.
 // So the law carries the axial shear with its friction and cohesion at the
 // prescribed confining pressure p_0 (the radial stress of the soil on the
 // root; tau_max = c + mu p_0), and the soil holds the root laterally with a
@@ -26,12 +37,13 @@
 // the jacobian rows are (t, -N_a t) and (n_k, -N_a n_k), exact; the
 // Hessians are zero. What this leaves out, on purpose: the rotation of the
 // root (the frame does not turn with it: valid for small root rotations),
-// the change of the radial stress with the soil's deformation (p_0 is fixed),
+// the change of the radial stress within an increment (p_0 is lagged),
 // and slip larger than a soil cell (the soil point is fixed in its cell, as
 // in ntn; pull-out beyond it slides the root through the soil without
 // re-embedding). Sources: the embedded-reinforcement ("bond-slip") elements
 // of concrete mechanics (Ngo & Scordelis 1967; Elwi & Hrudey 1989) and of
 // root reinforcement in slopes; shear-lag check: Cox 1952.
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <sstream>
@@ -54,13 +66,32 @@ public:
                "embedded root of 1-D elements: each root node is tied to the soil point at the same place (fixed "
                "natural coordinates in its soil cell); axial slip through the interface law at the confining "
                "pressure p_0, lateral relative displacement held by a penalty spring; area 2 pi R x tributary length")
+        .choice("pressure", "soil", {"soil", "constant"},
+                "where the confining pressure p_0 the interface law sees comes from: soil = the soil's normal "
+                "stress on the root surface, averaged around the perimeter, at the start of each increment "
+                "(p_0 = -(tr sigma - t.sigma.t)/2, 0 in tension); constant = confining_pressure")
         .optional("confining_pressure", 0.0,
-                  "radial stress of the soil on the root that the interface law sees (its normal pressure): "
-                  "tau_max = c + mu p_0; the law's cohesion needs p_0 > 0 (see its cohesion onset)",
+                  "with pressure: constant, the radial stress of the soil on the root that the interface law "
+                  "sees (its normal pressure): tau_max = c + mu p_0; the law's cohesion needs p_0 > 0 (see its "
+                  "cohesion onset)",
                   rhizo::Range::at_least(0.0), "Pa");
   }
 
-  explicit LineElement(const rhizo::Parameters& p) : p0_(p.real("confining_pressure")) {}
+  explicit LineElement(const rhizo::Parameters& p)
+      : from_soil_(p.text("pressure") == "soil"), p0_(p.real("confining_pressure")) {
+    if (from_soil_ && p.given("confining_pressure"))
+      throw rhizo::ParameterError("confining_pressure",
+                                  "is read only with pressure: constant (with pressure: soil, the default, the "
+                                  "pressure is the soil's stress); add pressure: constant or remove it");
+  }
+
+  /// The confining pressure at slave node `is` with reference tangent t.
+  double confining_pressure(const ContactSurfaces& s, std::size_t is, const Vec3& t) const {
+    if (!from_soil_) return p0_;
+    if (is >= s.slave_stress.size()) return 0.0;
+    const rhizo::Mat3& sigma = s.slave_stress[is];
+    return std::max(0.0, -0.5 * (sigma.trace() - t.dot(sigma * t)));
+  }
 
   bool supports(rhizo::Geometry) const override { return true; }
   bool repairs() const override { return false; }
@@ -120,7 +151,7 @@ public:
     out.nodes[0] = ContactNode{ContactNode::slave, slave};
     for (int a = 0; a < npc; ++a) out.nodes[static_cast<std::size_t>(1 + a)] = ContactNode{ContactNode::master, cell[a]};
     out.n_tangential = 1;
-    out.gap = -p0_ / s.normal_penalty;
+    out.gap = -confining_pressure(s, is, t) / s.normal_penalty;
     out.slip_increment = {t.dot(dw), 0.0};
     out.normal = n[0];
     out.tangent = {t, Vec3::Zero()};
@@ -145,6 +176,7 @@ public:
   }
 
 private:
+  bool from_soil_ = true;
   double p0_ = 0.0;
 };
 

@@ -66,6 +66,16 @@ if(Python3_FOUND)
                    newton_iterations<=95 cutbacks<=1 increments<=24)
   set_tests_properties(cases.cost_pullout_3d_regression cases.cost_flagship_regression PROPERTIES LABELS cases TIMEOUT 300)
 endif()
+if(RHIZO_H5PY_PYTHON)
+  # Pull-out from a geostatic soil: line_element's pressure from the soil's
+  # stress against mu K0 gamma pi D L^2 / 2, the meshed root's against Lame
+  # (issue 16 item 3), serial and on 2 ranks.
+  add_test(NAME cases.pullout_geostatic_elastic
+           COMMAND ${RHIZO_H5PY_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_pullout_geostatic.py $<TARGET_FILE:rhizo>
+                   ${PROJECT_SOURCE_DIR}/cases/pullout_geostatic ${CMAKE_CURRENT_BINARY_DIR}/pullout_geostatic
+                   ${MPIEXEC_EXECUTABLE})
+  set_tests_properties(cases.pullout_geostatic_elastic PROPERTIES LABELS "cases;mpi" PROCESSORS 2 TIMEOUT 300)
+endif()
 if(MPIEXEC_EXECUTABLE AND Python3_FOUND)
   # Serial against 2 ranks with plasticity (modified Cam-clay footing).
   add_test(NAME mpi.serial_equals_parallel_plastic

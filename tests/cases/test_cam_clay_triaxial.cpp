@@ -32,8 +32,9 @@ TEST(CamClayTriaxial, UndrainedCriticalStateNormallyAndHeavilyOverconsolidated) 
     ASSERT_EQ(r.report.status, RunStatus::completed) << r.report.message;
     const double pf = p0 * std::pow(R / 2.0, (lambda - kappa) / lambda);
     const PQ f = invariants(r.history.back());
-    EXPECT_NEAR(f.p, pf, 5e-3 * pf) << "R = " << R;
-    EXPECT_NEAR(f.q, M * pf, 5e-3 * M * pf) << "R = " << R;
+    // Measured (100 increments): 2.6e-11 and 6.8e-10 in p, 6.5e-12 and 1.7e-10 in q.
+    EXPECT_NEAR(f.p, pf, 1e-8 * pf) << "R = " << R;
+    EXPECT_NEAR(f.q, M * pf, 1e-8 * M * pf) << "R = " << R;
   }
 }
 

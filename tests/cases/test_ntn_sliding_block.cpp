@@ -5,11 +5,12 @@
 //
 // Requirements:
 //  - small slip (drag 5e-7 .. 2e-4 m: stick, then the slip front, then full
-//    slip): ntn and nts_stabilised give the same drag force to 1 % at every
+//    slip): ntn and nts_stabilised give the same drag force at every
 //    increment. On a conforming flat interface the two describe the same
-//    kinematics (each slave node projects onto its partner node), so the
-//    tolerance is generous; the closed form T_crit = mu N + c A holds for
-//    ntn too, to 1e-6.
+//    kinematics (each slave node projects onto its partner node), so the two
+//    discrete problems are identical: the reference is that identity, not a
+//    recorded run. Measured 6.8e-14, asserted 1e-12. The closed form
+//    T_crit = mu N + c A holds for ntn too, to 1e-6.
 //  - large slip (0.75 m, 7.5 element lengths, so the block's last 0.25 m
 //    overhang the base's end at x = 2): ntn departs. Its slave nodes stay tied
 //    to the base nodes they started on, which they no longer face: all 11
@@ -66,7 +67,7 @@ TEST(NtnSlidingBlock, AgreesWithNtsStabilisedAtSmallSlip) {
     while (j < nts.times.size() && std::abs(nts.times[j] - t) > 1e-9) ++j;
     ASSERT_LT(j, nts.times.size()) << "nts_stabilised has no increment at t = " << t;
     const double a = ntn.history[k][T], b = nts.history[j][T];
-    EXPECT_NEAR(a, b, 0.01 * std::abs(b)) << "t = " << t << ", drag " << 2.0e-4 * (t - 1) * (t - 1) << " m";
+    EXPECT_NEAR(a, b, 1e-12 * std::abs(b)) << "t = " << t << ", drag " << 2.0e-4 * (t - 1) * (t - 1) << " m";
     worst = std::max(worst, std::abs(a - b) / std::abs(b));
     ++compared;
     if (ntn.history[k][n_stick] == kPoints) ++stick;

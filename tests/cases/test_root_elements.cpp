@@ -6,16 +6,20 @@
 //    form of fibre pull-out, Gao, Mai & Cotterell 1988, ZAMP 39:550):
 //      beta^2 = 2 pi r k / (E A),  head stiffness K = E A beta tanh(beta L),
 //      peak  P = 2 pi r L (c + mu p_0)  (every point slipping at the confining pressure p_0).
-//    K within 5 %, P within 1 %.
+//    Measured (60 trusses): K -4.1e-4 (the RSML roots +6.4e-4), P 8e-14 .. 2.5e-8;
+//    asserted K 5e-3, P 3e-7.
 // 2. A cantilevered root beam (rotation-free, tests/cases/inputs/root_cantilever.yaml)
-//    against Euler-Bernoulli theory, tip load P = 3 E I delta / L^3, within 1 %;
+//    against Euler-Bernoulli theory, tip load P = 3 E I delta / L^3 (measured
+//    -3.1e-4 with 40 elements, asserted 3e-3);
 //    and at large deflection against the elastica of a cantilever under a
 //    vertical tip load (Mattiasson 1981, IJNME 17:145, table 1): at
 //    P L^2 / (E I) = 1 the tip deflects by w/L = 0.30172 and moves in by
-//    u/L = 0.05643. Prescribing w gives P and u, each within 1 %.
+//    u/L = 0.05643. Prescribing w gives P and u (measured -3.6e-4 and -3.5e-4,
+//    asserted 4e-3; the table's 5 digits are good to 2e-5).
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <iostream>
 #include <numbers>
 
 #include "CaseRunner.h"
@@ -46,15 +50,17 @@ TEST_P(LineElementShearLag, ElasticStiffnessAndPeakForce) {
   const auto& first = r.history.front();
   ASSERT_EQ(first[n_stick], first[n_contact]);
   ASSERT_EQ(first[n_contact], 61.0) << "one contact point per root node";
-  EXPECT_NEAR(first[pull_force] / first[head_uy], K, 0.05 * K) << "beta L = " << beta * L;
+  EXPECT_NEAR(first[pull_force] / first[head_uy], K, 5e-3 * K) << "beta L = " << beta * L;
   std::size_t peak = 0;
   for (std::size_t i = 0; i < r.history.size(); ++i)
     if (r.history[i][pull_force] > r.history[peak][pull_force]) peak = i;
   const auto& at = r.history[peak];
   ASSERT_EQ(at[n_slip], at[n_contact]) << "the peak must be the fully slipping state";
   const double P = 2.0 * std::numbers::pi * radius * L * (c + mu * p0);
-  EXPECT_NEAR(at[pull_force], P, 0.01 * P);
+  EXPECT_NEAR(at[pull_force], P, 3e-7 * P);
   EXPECT_NEAR(at[interface_force], at[pull_force], 1e-6 * P) << "the interface carries the whole pull";
+  std::cout << "[ measured ] " << v.name << ": K " << first[pull_force] / first[head_uy] / K - 1 << ", P "
+            << at[pull_force] / P - 1 << "\n";
 }
 
 INSTANTIATE_TEST_SUITE_P(
@@ -126,7 +132,8 @@ TEST(RootBeam, CantileverTipLoadMatchesEulerBernoulli) {
   ASSERT_EQ(r.report.status, RunStatus::completed) << r.report.message;
   const auto& last = r.history.back();
   const double P = 3.0 * kEI * last[tip_uy] / (kL * kL * kL);
-  EXPECT_NEAR(last[tip_force], P, 0.01 * P);
+  EXPECT_NEAR(last[tip_force], P, 3e-3 * P);
+  std::cout << "[ measured ] cantilever: P " << last[tip_force] / P - 1 << "\n";
 }
 
 TEST(RootBeam, LargeDeflectionMatchesElastica) {
@@ -138,8 +145,10 @@ TEST(RootBeam, LargeDeflectionMatchesElastica) {
   ASSERT_EQ(r.report.status, RunStatus::completed) << r.report.message;
   const auto& last = r.history.back();
   const double P = kEI / (kL * kL);
-  EXPECT_NEAR(last[tip_force], P, 0.01 * P);
-  EXPECT_NEAR(last[tip_ux], -0.05643 * kL, 0.01 * 0.05643 * kL);
+  EXPECT_NEAR(last[tip_force], P, 4e-3 * P);
+  EXPECT_NEAR(last[tip_ux], -0.05643 * kL, 4e-3 * 0.05643 * kL);
+  std::cout << "[ measured ] elastica: P " << last[tip_force] / P - 1 << ", u " << last[tip_ux] / (-0.05643 * kL) - 1
+            << "\n";
 }
 
 }  // namespace

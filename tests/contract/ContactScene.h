@@ -29,6 +29,7 @@ struct ContactScene {
   std::vector<int> slave_cell;
   std::vector<double> slave_weights;
   std::vector<Vec3> slave_tangent;
+  std::vector<rhizo::Mat3> slave_stress;  ///< the soil's stress at each slave node (embedded)
   double normal_penalty = 0.0;
 
   /// Adds a slave node at x (also its start-of-step position) and returns its index.
@@ -86,6 +87,7 @@ struct ContactScene {
     s.slave_cell = slave_cell;
     s.slave_weights = slave_weights;
     s.slave_tangent = slave_tangent;
+    s.slave_stress = slave_stress;
     s.normal_penalty = normal_penalty;
     s.search = &search_;
     s.search_radius = search_radius;

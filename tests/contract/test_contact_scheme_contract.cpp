@@ -34,6 +34,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <random>
 #include <string>
 #include <vector>
@@ -460,7 +461,9 @@ TEST_P(ContactSchemeContract, EmbeddedKinematics) {
         const Eigen::Vector3d dt = (side[0].tied_gap - side[1].tied_gap) / (2.0 * kFdStep);
         for (int r = 0; r < 3; ++r) {
           EXPECT_NEAR(k.jacobian(r, j), dq[r], 1e-7) << "dim " << dim << " row " << r << " dof " << j;
-          if (r < k.n_tied) EXPECT_NEAR(k.tied_jacobian(r, j), dt[r], 1e-7) << "dim " << dim << " tie " << r << " dof " << j;
+          if (r < k.n_tied) {
+            EXPECT_NEAR(k.tied_jacobian(r, j), dt[r], 1e-7) << "dim " << dim << " tie " << r << " dof " << j;
+          }
         }
         for (int r = 0; r < 3; ++r)
           EXPECT_EQ(k.hessian[static_cast<std::size_t>(r)].topLeftCorner(n_dofs, n_dofs).cwiseAbs().maxCoeff(), 0.0)
@@ -475,6 +478,71 @@ TEST_P(ContactSchemeContract, EmbeddedKinematics) {
   }
 }
 
+// line_element's confining pressure from the soil (issue 16, item 3): with
+// pressure: soil the law sees p_0 = the mean of -n . sigma . n over the
+// directions n perpendicular to the root, here by quadrature around the
+// perimeter (720 directions, exact for the quadratic integrand), for random
+// stresses and tangents; 0 in tension; and the constant when asked for.
+TEST(LineElementPressure, IsTheSoilStressAveragedAroundThePerimeter) {
+  const auto* entry = plugins().manager.find(rhizo::PluginKind::contact_scheme, "line_element");
+  ASSERT_NE(entry, nullptr);
+  const auto make = [&](const std::map<std::string, rhizo::Parameters::Value>& given) {
+    return plugins().manager.make_contact_scheme("line_element", rhizo::contract::make_parameters(entry->schema, given));
+  };
+  const auto soil = make({});
+  const auto constant = make({{"pressure", std::string("constant")}, {"confining_pressure", 2.5e4}});
+  std::mt19937 rng(77u);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int dim : {2, 3}) {
+    for (int trial = 0; trial < 8; ++trial) {
+      ContactScene sc;
+      sc.dim = dim;
+      sc.geometry = dim == 3 ? Geometry::solid : Geometry::plane_strain;
+      sc.nodes_per_cell = dim == 3 ? 8 : 4;
+      sc.cell_type = dim == 3 ? rhizo::MasterCellType::hex8 : rhizo::MasterCellType::quad4;
+      for (int a = 0; a < sc.nodes_per_cell; ++a) {
+        sc.add_master(Vec3(a & 1 ? 1.0 : -1.0, a & 2 ? 1.0 : -1.0, dim == 3 ? (a & 4 ? 1.0 : -1.0) : 0.0));
+        sc.cells.push_back(a);
+        sc.slave_weights.push_back(1.0 / sc.nodes_per_cell);
+      }
+      sc.add_slave(Vec3::Zero(), 0.2);
+      sc.build();
+      sc.slave_cell = {0};
+      const Vec3 t = Vec3(u(rng), u(rng), dim == 3 ? u(rng) : 0.0).normalized();
+      sc.slave_tangent = {t};
+      sc.normal_penalty = 1.0e9;
+      rhizo::Mat3 M;
+      for (int i = 0; i < 9; ++i) M(i / 3, i % 3) = u(rng);
+      // A compressive stress (negative definite, -1e5 .. -1e4 Pa) and its opposite in tension.
+      const rhizo::Mat3 sigma = -5.0e4 * (M * M.transpose() + 0.2 * rhizo::Mat3::Identity());
+      // The perimeter average: the normals perpendicular to t (3-D: a circle of them; plane strain:
+      // the in-plane normal and e_z, the two lateral directions of the root).
+      const Vec3 n1 = dim == 3 ? Vec3(t.unitOrthogonal()) : Vec3(-t[1], t[0], 0.0);
+      const Vec3 n2 = dim == 3 ? Vec3(t.cross(n1)) : Vec3(0.0, 0.0, 1.0);
+      double mean = 0.0;
+      constexpr int kDirections = 720;
+      for (int k = 0; k < kDirections; ++k) {
+        const double th = 2.0 * std::numbers::pi * k / kDirections;
+        const Vec3 n = std::cos(th) * n1 + std::sin(th) * n2;
+        mean -= n.dot(sigma * n) / kDirections;
+      }
+      ContactPairing pairing;
+      ContactKinematics k;
+      sc.slave_stress = {sigma};
+      soil->pair(sc.surfaces(), 0, pairing);
+      ASSERT_TRUE(soil->kinematics(sc.surfaces(), 0, pairing, k));
+      EXPECT_NEAR(-k.gap * sc.normal_penalty, mean, 1e-9 * std::abs(mean)) << "dim " << dim;
+      sc.slave_stress = {-sigma};
+      ASSERT_TRUE(soil->kinematics(sc.surfaces(), 0, pairing, k));
+      EXPECT_EQ(k.gap, 0.0) << "no pressure in tension";
+      ASSERT_TRUE(constant->kinematics(sc.surfaces(), 0, pairing, k));
+      EXPECT_NEAR(-k.gap * sc.normal_penalty, 2.5e4, 1e-9 * 2.5e4) << "pressure: constant ignores the soil";
+    }
+  }
+  // confining_pressure given with pressure: soil is an input error, not ignored.
+  EXPECT_THROW(make({{"confining_pressure", 1.0e4}}), rhizo::ParameterError);
+}
+
 std::string test_name(const ::testing::TestParamInfo<std::string>& info) { return info.param; }
 
 INSTANTIATE_TEST_SUITE_P(Registered, ContactSchemeContract, ::testing::ValuesIn(scheme_names()), test_name);
@@ -485,7 +553,7 @@ GTEST_ALLOW_UNINSTANTIATED_PARAMETERIZED_TEST(ContactSchemeContract);
 TEST(ContactSchemeRegistry, BuiltInSchemesAreRegistered) {
   ASSERT_TRUE(plugins().error.empty()) << "loading " << RHIZO_BUILD_PLUGIN_DIR << ": " << plugins().error;
   const std::vector<std::string> names = scheme_names();
-  for (const char* expected : {"ntn", "nts", "nts_stabilised"})
+  for (const char* expected : {"ntn", "nts", "nts_stabilised", "line_element"})
     EXPECT_NE(std::find(names.begin(), names.end(), expected), names.end())
         << "'" << expected << "' is not registered from " << RHIZO_BUILD_PLUGIN_DIR;
 }

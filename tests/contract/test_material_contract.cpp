@@ -409,7 +409,7 @@ TEST(MaterialRegistry, BuiltInMaterialsAreRegistered) {
   ASSERT_TRUE(plugins().error.empty()) << "loading " << RHIZO_BUILD_PLUGIN_DIR << ": " << plugins().error;
   for (const std::string& w : plugins().warnings) ADD_FAILURE() << "plugin load warning: " << w;
   const std::vector<std::string> names = material_names();
-  for (const char* expected : {"neo_hookean", "linear_elastic"})
+  for (const char* expected : {"neo_hookean", "linear_elastic", "mc_dp", "modified_cam_clay"})
     EXPECT_NE(std::find(names.begin(), names.end(), expected), names.end())
         << "'" << expected << "' is not registered from " << RHIZO_BUILD_PLUGIN_DIR;
 }

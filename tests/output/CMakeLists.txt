@@ -4,14 +4,7 @@
 # references and checks the shapes. A small contact run (contact_block.yaml)
 # checks the interface grid as `rhizo run` writes it. check_summary.py checks
 # the solver counts of summary.json (plain python3).
-set(RHIZO_H5PY_PYTHON "")
-foreach(candidate /usr/bin/python3 python3)
-  execute_process(COMMAND ${candidate} -c "import h5py" RESULT_VARIABLE rc OUTPUT_QUIET ERROR_QUIET)
-  if(rc EQUAL 0)
-    set(RHIZO_H5PY_PYTHON ${candidate})
-    break()
-  endif()
-endforeach()
+# RHIZO_H5PY_PYTHON: tests/CMakeLists.txt.
 if(RHIZO_H5PY_PYTHON)
   set(dir ${CMAKE_CURRENT_BINARY_DIR}/output_xdmf)
   add_test(NAME output.xdmf_write COMMAND ${CMAKE_COMMAND} -E env RHIZO_OUTPUT_TEST_DIR=${dir}

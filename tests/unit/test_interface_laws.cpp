@@ -532,7 +532,9 @@ TEST_F(InterfaceLaws, CohesionOnsetMakesTheSlipLimitContinuous) {
     ASSERT_EQ(r.status, ContactStatus::slip) << p;
     const double c_eff = kC * std::min(1.0, p / p_c);
     EXPECT_NEAR(r.tangential_traction[0], kMu * p + c_eff, kTight * kC) << p;
-    if (p < p_c) EXPECT_REL(r.dtT_dgN[0], -(kMu + kC / p_c) * kEpsN, kTight);
+    if (p < p_c) {
+      EXPECT_REL(r.dtT_dgN[0], -(kMu + kC / p_c) * kEpsN, kTight);
+    }
   }
 }
 

@@ -144,7 +144,8 @@ protected:
 //   q_f = M p_f   (design §6: exact at one material point with this elasticity).
 // The critical state is approached asymptotically: p and q are within 0.5 %
 // from about 8 % (NC) and 13 % (R = 10) axial log strain on; at 60 % what is
-// left is round-off, which shows that the closed form is exact here.
+// left is round-off (at most 7.7e-13), which shows that the closed form is
+// exact here.
 void expect_undrained_critical_state(MaterialPoint& mp, double R, const std::string& what) {
   SCOPED_TRACE(what);
   const double Lambda = (kLambda - kKappa) / kLambda;
@@ -160,8 +161,9 @@ void expect_undrained_critical_state(MaterialPoint& mp, double R, const std::str
   const double p_err = std::abs(mp.p() - p_f) / p_f, q_err = std::abs(mp.q() - q_f) / q_f;
   std::cout << "[ mcc ] " << what << ": p = " << mp.p() << " (p_f = " << p_f << ", error " << p_err
             << "), q = " << mp.q() << " (q_f = " << q_f << ", error " << q_err << ")\n";
-  EXPECT_LT(p_err, 0.005);
-  EXPECT_LT(q_err, 0.005);
+  // Measured: at most 7.7e-13 (round-off; the closed form is exact here).
+  EXPECT_LT(p_err, 1e-11);
+  EXPECT_LT(q_err, 1e-11);
 }
 
 TEST_F(ModifiedCamClay, UndrainedTriaxialNormallyConsolidatedReachesCriticalState) {
@@ -238,9 +240,11 @@ TEST_F(ModifiedCamClay, DrainedTriaxialEndsOnTheCriticalState) {
     std::cout << "[ mcc ] drained " << c.what << ": p = " << mp.p() << " (p_f = " << p_f << ", error " << p_err
               << "), q = " << mp.q() << " (q_f = " << q_f << ", error " << q_err
               << "); max |q - 3 (p - p0)| / p0 = " << path_error << '\n';
-    EXPECT_LT(p_err, 0.005);
-    EXPECT_LT(q_err, 0.005);
-    EXPECT_LT(path_error, 1.0e-8) << "the stress path left q = 3 (p - p0)";
+    // Measured at 100 % strain (the critical state is approached asymptotically):
+    // at most 6.7e-5 in p and 2.0e-4 in q; the path to 2.9e-10.
+    EXPECT_LT(p_err, 1e-3);
+    EXPECT_LT(q_err, 2e-3);
+    EXPECT_LT(path_error, 3.0e-9) << "the stress path left q = 3 (p - p0)";
   }
 }
 

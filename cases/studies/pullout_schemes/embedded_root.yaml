@@ -22,7 +22,7 @@ bodies:
            cells_per_segment: 30}
 interfaces:
   root_soil:
-    scheme: {type: line_element, slave: root, master: soil, confining_pressure: 8331.9,
+    scheme: {type: line_element, slave: root, master: soil, pressure: constant, confining_pressure: 8331.9,
              normal_penalty: 1.0e10, tangential_penalty: 1.0e8}
     law: {model: mohr_coulomb, friction_coefficient: 0.45, cohesion: 1.0e4}
 boundary_conditions:

@@ -346,6 +346,7 @@ ContactSurfaces ContactInterface::surfaces() const {
   s.slave_cell = slave_cell_;
   s.slave_weights = slave_weights_;
   s.slave_tangent = slave_tangent_;
+  s.slave_stress = slave_stress_;
   s.normal_penalty = eps_N_;
   s.tangential_penalty = eps_T_;
   s.search = embedded_ ? nullptr : &search_;

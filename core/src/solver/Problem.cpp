@@ -132,6 +132,25 @@ Problem::Problem(const Model& model, const Communicator& comm) : model_(model), 
   for (int i = 0; i < static_cast<int>(model_.interfaces.size()); ++i)
     interfaces_.emplace_back(model_, i, partition_.node_owner, comm_.rank());
   pairing_changes_per_interface_.assign(interfaces_.size(), 0);
+  stress_patches_.resize(interfaces_.size());
+  for (std::size_t i = 0; i < interfaces_.size(); ++i) {
+    if (!interfaces_[i].embedded()) continue;
+    const ElementBlock& block = mesh.blocks[static_cast<std::size_t>(interfaces_[i].spec().master_block)];
+    const int nen = cell_n_nodes(block.type);
+    std::vector<std::vector<int>> cells_of_node(static_cast<std::size_t>(n_nodes));
+    for (int e = 0; e < block.n_elements(); ++e)
+      for (int a = 0; a < nen; ++a) cells_of_node[static_cast<std::size_t>(block.element(e)[a])].push_back(e);
+    for (int c : interfaces_[i].slave_cells()) {
+      std::vector<int> patch;
+      for (int a = 0; a < nen; ++a) {
+        const auto& around = cells_of_node[static_cast<std::size_t>(block.element(c)[a])];
+        patch.insert(patch.end(), around.begin(), around.end());
+      }
+      std::sort(patch.begin(), patch.end());
+      patch.erase(std::unique(patch.begin(), patch.end()), patch.end());
+      stress_patches_[i].push_back(std::move(patch));
+    }
+  }
 
   // 5. External fields of the materials (the reader checked that they exist).
   std::size_t max_external = 0;
@@ -169,6 +188,73 @@ void Problem::initialise_state() {
       }
     }
     s.state_new = s.state_old;
+  }
+  update_soil_stress();
+}
+
+void Problem::update_soil_stress() {
+  const Mesh& mesh = model_.mesh;
+  const int d = dim(), m = d + 1;  // the fit sigma(X) = a + b . (X - X_node)/h: m unknowns per component
+  const int per_node = m * m + 9 * m;
+  for (std::size_t i = 0; i < interfaces_.size(); ++i) {
+    ContactInterface& ci = interfaces_[i];
+    if (!ci.embedded()) continue;
+    const int blk = ci.spec().master_block;
+    const ElementBlock& block = mesh.blocks[static_cast<std::size_t>(blk)];
+    const QuadratureRule& rule = quadrature(block.type);
+    const int nen = cell_n_nodes(block.type);
+    const std::vector<Vec3>& X_root = ci.slave_reference();
+    // Normal equations of every root node over the points this rank owns.
+    std::vector<double> sums(X_root.size() * static_cast<std::size_t>(per_node), 0.0);
+    for (const BlockStore& s : stores_) {
+      if (s.block != blk) continue;
+      for (std::size_t p = 0; p < X_root.size(); ++p) {
+        double* A = sums.data() + p * static_cast<std::size_t>(per_node);
+        double* B = A + m * m;
+        const std::vector<int>& patch = stress_patches_[i][p];
+        // Scale of the patch, for a well-conditioned fit.
+        const int* home = block.element(ci.slave_cells()[p]);
+        double h = 0.0;
+        for (int a = 1; a < nen; ++a) h = std::max(h, (mesh.nodes[home[a]] - mesh.nodes[home[0]]).norm());
+        if (!(h > 0.0)) h = 1.0;
+        for (int e : patch) {
+          const auto it = std::lower_bound(s.elements.begin(), s.elements.end(), e);
+          if (it == s.elements.end() || *it != e) continue;  // another rank's cell
+          const std::size_t k = static_cast<std::size_t>(it - s.elements.begin());
+          const int* conn = block.element(e);
+          for (int q = 0; q < s.n_qp; ++q) {
+            const ShapeValues sv = shape(block.type, rule.xi[q]);
+            Vec3 X = Vec3::Zero();
+            for (int a = 0; a < nen; ++a) X += sv.N[a] * mesh.nodes[conn[a]];
+            std::array<double, 4> row{1.0, 0.0, 0.0, 0.0};
+            for (int j = 0; j < d; ++j) row[static_cast<std::size_t>(1 + j)] = (X[j] - X_root[p][j]) / h;
+            const Mat3& sig = s.cauchy[k * static_cast<std::size_t>(s.n_qp) + static_cast<std::size_t>(q)];
+            for (int r = 0; r < m; ++r) {
+              for (int c = 0; c < m; ++c) A[r * m + c] += row[r] * row[c];
+              for (int c = 0; c < 9; ++c) B[r * 9 + c] += row[r] * sig(c / 3, c % 3);
+            }
+          }
+        }
+      }
+    }
+    comm_.sum_in_place(sums);
+    std::vector<Mat3> stress(X_root.size(), Mat3::Zero());
+    for (std::size_t p = 0; p < X_root.size(); ++p) {
+      const double* A = sums.data() + p * static_cast<std::size_t>(per_node);
+      const double* B = A + m * m;
+      Eigen::MatrixXd AA(m, m), BB(m, 9);
+      for (int r = 0; r < m; ++r) {
+        for (int c = 0; c < m; ++c) AA(r, c) = A[r * m + c];
+        for (int c = 0; c < 9; ++c) BB(r, c) = B[r * 9 + c];
+      }
+      if (!(AA(0, 0) > 0.0)) continue;
+      Eigen::FullPivLU<Eigen::MatrixXd> lu(AA);
+      Eigen::RowVectorXd a;
+      if (lu.rank() == m) a = lu.solve(BB).row(0);  // the linear fit at the node
+      else a = BB.row(0) / AA(0, 0);                // too few points: their mean
+      for (int c = 0; c < 9; ++c) stress[p](c / 3, c % 3) = a(c);
+    }
+    ci.set_soil_stress(std::move(stress));
   }
 }
 
@@ -441,6 +527,7 @@ void Problem::commit() {
     s.state_old = s.state_new;
     s.F_old = s.F_new;
   }
+  update_soil_stress();
 }
 
 void Problem::restore() {
@@ -502,6 +589,7 @@ void Problem::load(ArchiveReader& ar) {
   }
   if (ar.get<std::size_t>("interfaces") != interfaces_.size()) ar.fail("the number of interfaces differs from the case's");
   for (ContactInterface& ci : interfaces_) ci.load(ar);
+  update_soil_stress();
 }
 
 void Problem::renew_linear_system() {

@@ -16,7 +16,7 @@ bodies:
     root: {polylines: [[[0, -0.03, 0], [0, 0, 0]]], radius: 1.0e-3, young_modulus: 5.0e7, element_size: 5.0e-4}
 interfaces:
   root_soil:
-    scheme: {type: line_element, slave: root, master: soil, confining_pressure: 1.0e4,
+    scheme: {type: line_element, slave: root, master: soil, pressure: constant, confining_pressure: 1.0e4,
              normal_penalty: 1.0e10, tangential_penalty: 1.0e8}
     law: {model: mohr_coulomb, friction_coefficient: 0.45, cohesion: 1.0e4}
 boundary_conditions:

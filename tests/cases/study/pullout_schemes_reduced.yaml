@@ -15,7 +15,7 @@ study:
         - {type: ntn, slave: root_surface, master: hole, normal_penalty: 1.0e10, tangential_penalty: 1.0e8,
            match_tolerance: 0.05}
         - {type: nts_stabilised, slave: root_surface, master: hole, normal_penalty: 1.0e10, tangential_penalty: 1.0e8}
-        - {type: line_element, slave: root, master: soil, confining_pressure: 8331.9,
+        - {type: line_element, slave: root, master: soil, pressure: constant, confining_pressure: 8331.9,
            normal_penalty: 1.0e10, tangential_penalty: 1.0e8}
         - {type: nts_stabilised, slave: root_surface, master: hole, normal_penalty: 1.0e10, tangential_penalty: 1.0e8}
     - name: run

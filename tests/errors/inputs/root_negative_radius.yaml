@@ -13,6 +13,6 @@ bodies:
            cells_per_segment: 10}
 interfaces:
   root_soil:
-    scheme: {type: line_element, slave: root, master: soil, confining_pressure: 1.0e4,
+    scheme: {type: line_element, slave: root, master: soil, pressure: constant, confining_pressure: 1.0e4,
              normal_penalty: 1.0e10, tangential_penalty: 1.0e8}
     law: {model: mohr_coulomb, friction_coefficient: 0.45, cohesion: 1.0e4}

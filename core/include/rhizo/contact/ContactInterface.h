@@ -92,6 +92,15 @@ public:
   void save(ArchiveWriter& ar) const;
   void load(ArchiveReader& ar);
 
+  /// Embedded interfaces (line_element): the soil's stress at each root
+  /// node at the start of the step (ContactSurfaces::slave_stress), set by
+  /// the Problem after every converged increment (collectively computed).
+  bool embedded() const { return embedded_; }
+  const std::vector<int>& slave_cells() const { return slave_cell_; }
+  const std::vector<Vec3>& slave_reference() const { return slave_X_; }
+  void set_soil_stress(std::vector<Mat3> stress) { slave_stress_ = std::move(stress); }
+  const std::vector<Mat3>& soil_stress() const { return slave_stress_; }
+
   /// Trial results of the owned points (others are default: open, zero).
   const std::vector<ContactPointResult>& results() const { return results_; }
   const std::vector<int>& slave_nodes() const { return slave_nodes_; }
@@ -127,6 +136,7 @@ private:
   std::vector<int> slave_cell_;
   std::vector<double> slave_weights_;
   std::vector<Vec3> slave_tangent_;
+  std::vector<Mat3> slave_stress_;  ///< soil stress at each root node, start of step (set_soil_stress)
   double h_slave_ = 0.0, h_master_ = 0.0;  ///< mean reference element sizes (embedded)
   /// Root nodes, tributary areas and tangents; soil cells; embedding.
   void build_embedded_topology();

@@ -82,6 +82,14 @@ struct ContactSurfaces {
   /// interfaces; empty otherwise). slave_area is then the root perimeter
   /// 2 pi R times the node's tributary length.
   std::span<const Vec3> slave_tangent;
+  /// Cauchy stress of the soil at each slave node at the start of the step
+  /// (embedded interfaces; empty otherwise and in check()): the host fits a
+  /// linear field to the stresses at the integration points of the node's
+  /// cell, by least squares in the reference coordinates (exact for a
+  /// linear field, e.g. a geostatic state, in cells with at least dim + 1
+  /// points; the cell mean in one-point cells) and evaluates it at the node.
+  /// Components in the global frame; in axisymmetry (r, z, theta).
+  std::span<const Mat3> slave_stress;
   /// The interface's penalties [Pa/m] (0 in the input-time check()), for
   /// schemes that prescribe a pressure through the gap (line_element).
   double normal_penalty = 0.0;

@@ -153,6 +153,13 @@ public:
 
 private:
   void build_dirichlet(int step);
+  /// Embedded interfaces: the soil's converged stress at each root node
+  /// (ContactSurfaces::slave_stress), by a least-squares linear fit over the
+  /// integration points of the patch of cells around the node's cell
+  /// (Zienkiewicz & Zhu 1992, superconvergent patch recovery, here on the
+  /// Gauss-point values). Collective: each rank adds the normal equations of
+  /// the points it owns, the sums are reduced, every rank solves.
+  void update_soil_stress();
   /// Copies the coordinates, global DOF ids and displacements of `n` nodes
   /// into X, dofs_ and ue_ (the element scratch buffers).
   void gather(const int* nodes, int n, Vec3* X);
@@ -173,6 +180,9 @@ private:
   std::unique_ptr<LinearSystem> system_;
   std::vector<std::vector<long long>> base_dofs_;  ///< element and facet DOF lists (the graph without contact)
   std::vector<ContactInterface> interfaces_;
+  /// Per interface and root node: the cells of the master block around the
+  /// node's cell (sharing a node with it), for update_soil_stress().
+  std::vector<std::vector<std::vector<int>>> stress_patches_;
   bool force_stick_ = false, update_pairing_ = true;
   int pairing_changes_ = 0;
   std::vector<int> pairing_changes_per_interface_;
