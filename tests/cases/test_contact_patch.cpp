@@ -122,7 +122,11 @@ TEST_P(ContactPatch, TotalForceExactPressureErrorBounded) {
   EXPECT_LT(r.far_error, c.far_bound) << "stress far from the interface";
 }
 
-// Bounds: the measured errors of the README table, rounded up by ~10 %.
+// REGRESSION bounds (docs/verification.md, "Regressions"): the exact
+// solution is the uniform pressure p, which one-pass NTS does not reproduce
+// (Taylor & Papadopoulos 1991 show no one-pass NTS passes the patch test), so
+// the nodal error has no closed form; these are the measured errors of the
+// README table, rounded up by about 10 %, to catch a change.
 INSTANTIATE_TEST_SUITE_P(
     Schemes, ContactPatch,
     ::testing::Values(Choice{"nts", "upper_bottom", "lower_top", "nts_slave_fine", 0.11, 0.010},

@@ -6,8 +6,12 @@
 //   pressure       p(x) = p0 sqrt(1 - x^2 / b^2)
 // P is the force per unit thickness on the whole cylinder: twice the reaction
 // on the half model's loaded face. Requirements:
-//  - b and p0 within 3 % of the closed form at the documented mesh (h = b/20
-//    at the contact), for nts and nts_stabilised;
+//  - b and p0 close to the closed form at the documented mesh (h = b/20 at
+//    the contact), for nts and nts_stabilised. Measured: b -0.48 %, p0
+//    +0.21 %, the pressure profile within 2.06 % of p0 (its largest error is
+//    at the edge node). The node bracket of the edge alone spans -3.0 % ..
+//    +1.8 % of b, so b is asserted at 1.5 %, inside it (10x the measured
+//    error would not be a test); p0 at 2 % (10x); the profile at 4 %;
 //  - the interface's normal force equals the applied load to 1e-6 (equilibrium
 //    of the cylinder: the symmetry line carries no vertical force).
 // b is measured between the outermost slave node in contact (p > 0) and the
@@ -105,7 +109,7 @@ Hertz hertz(const std::string& scheme, double size_factor) {
 
 class HertzCylinder : public ::testing::TestWithParam<const char*> {};
 
-TEST_P(HertzCylinder, HalfWidthAndPeakPressureWithinThreePercent) {
+TEST_P(HertzCylinder, HalfWidthPeakPressureAndProfile) {
   const Hertz h = hertz(GetParam(), 1.0);
   ASSERT_EQ(h.run.report.status, RunStatus::completed) << h.run.report.message;
   const auto& last = h.run.history.back();
@@ -116,8 +120,9 @@ TEST_P(HertzCylinder, HalfWidthAndPeakPressureWithinThreePercent) {
   EXPECT_LE(h.h_contact, h.b_exact / 15.0);
   EXPECT_LE(h.b_in, h.b_exact);
   EXPECT_GE(h.b_out, h.b_exact) << "the exact edge lies between the last node in contact and the first open one";
-  EXPECT_NEAR(h.b / h.b_exact, 1.0, 0.03) << "half-width b";
-  EXPECT_NEAR(h.p0 / h.p0_exact, 1.0, 0.03) << "peak pressure p0";
+  EXPECT_NEAR(h.b / h.b_exact, 1.0, 0.015) << "half-width b";
+  EXPECT_NEAR(h.p0 / h.p0_exact, 1.0, 0.02) << "peak pressure p0";
+  EXPECT_LT(h.profile_error, 0.04) << "max |p - p_Hertz| / p0 over the slave nodes";
 }
 
 INSTANTIATE_TEST_SUITE_P(Schemes, HertzCylinder, ::testing::Values("nts", "nts_stabilised"));

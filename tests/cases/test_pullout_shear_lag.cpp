@@ -7,7 +7,11 @@
 //   beta^2 = 2 pi r k / (E A),   head stiffness  K = E A beta tanh(beta L),
 // and once the whole interface slips the force is P = 2 pi r L tau_max with
 // tau_max = c + mu p the Mohr-Coulomb strength at the confining pressure p.
-// Issue 4: K within 5 %, P within 1 %.
+// The confining pressure is the closed form of the interference delta = 1 um
+// against the rigid hole: the root (nu = 0) shrinks by p R / E and the
+// penetration is p / eps_N, so p = eps_N delta / (1 + eps_N R / E) = 8331.9 Pa.
+// Measured: K -1.72 % (60 x 2 root cells), P -1.6e-4 (both schemes);
+// asserted K 5 %, P 2e-3.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -30,6 +34,7 @@ TEST_P(ShearLag, ElasticStiffnessAndPeakForce) {
   // The case's data: root radius (with its 1 um interference) and length,
   // Young's modulus, tangential penalty, cohesion, friction coefficient.
   const double radius = 1.001e-3, L = 0.03, E = 5.0e7, k = 1.0e8, c = 1.0e4, mu = 0.45;
+  const double eps_N = 1.0e10, interference = 1.0e-6;
   const double A = std::numbers::pi * radius * radius;
   const double beta = std::sqrt(2.0 * std::numbers::pi * radius * k / (E * A));
   const double K = E * A * beta * std::tanh(beta * L);
@@ -43,14 +48,14 @@ TEST_P(ShearLag, ElasticStiffnessAndPeakForce) {
     if (r.history[i][pull_force] > r.history[peak][pull_force]) peak = i;
   const auto& at = r.history[peak];
   ASSERT_EQ(at[n_slip], at[n_contact]) << "the peak must be the fully slipping state";
-  // Confining pressure from the interference: the interface's normal force
-  // over its contact area (the slave points in contact carry 2 pi r L less
-  // the half segment of the head node, which has left the hole).
-  const double perimeter_length = 2.0 * std::numbers::pi * radius * L;
-  const double contact_area = perimeter_length * (1.0 - 0.5 / 60.0);
-  const double p = at[normal_force] / contact_area;
-  const double P = perimeter_length * (c + mu * p);
-  EXPECT_NEAR(at[pull_force], P, 0.01 * P);
+  // The confining pressure of the interference (above), over the contact
+  // area: 2 pi r L less the half segment of the head node, which has left
+  // the hole.
+  const double p = eps_N * interference / (1.0 + eps_N * radius / E);
+  const double contact_area = 2.0 * std::numbers::pi * radius * L * (1.0 - 0.5 / 60.0);
+  const double P = contact_area * (c + mu * p);
+  EXPECT_NEAR(at[normal_force], p * contact_area, 6e-3 * p * contact_area) << "measured -5.9e-4";
+  EXPECT_NEAR(at[pull_force], P, 2e-3 * P);
   EXPECT_NEAR(at[interface_force], at[pull_force], 1e-8 * P) << "the interface carries the whole pull";
 }
 

@@ -6,8 +6,13 @@
 // 90 cells and a 0.25 mm increment after full slip: 1 of 91 points slipping
 // and 1.94 N instead of the slip limit. Reference: once every point slips, the
 // pull force is the interface strength 2 pi r L (c + mu p_0) (shear lag,
-// tests/cases/test_pullout_shear_lag.cpp), whatever the increment.
+// tests/cases/test_pullout_shear_lag.cpp), whatever the increment: with the
+// case's r = 1.001 mm, L = 30 mm, c = 10 kPa, mu = 0.45, p_0 = 8331.9 Pa,
+// 2.594284 N. Measured after the 0.25 mm increments: -5.0e-8; asserted 5e-7
+// (the folded root gave -25 %).
 #include <gtest/gtest.h>
+
+#include <numbers>
 
 #include "CaseRunner.h"
 
@@ -21,13 +26,10 @@ TEST(RootTruss, LargeIncrementAfterFullSlipStaysOnThePhysicalBranch) {
                                 std::string(RHIZO_CASE_OUT) + "/root_truss_branch");
   ASSERT_EQ(r.report.status, RunStatus::completed) << r.report.message;
   // Columns: pull_force, head_uy, normal_force, n_contact, n_slip.
-  double at_limit = 0.0;
-  for (std::size_t k = 0; k < r.times.size(); ++k)
-    if (std::abs(r.times[k] - 1.0) < 1e-9) at_limit = r.history[k][0];
-  ASSERT_GT(at_limit, 0.0);
+  const double P = 2.0 * std::numbers::pi * 1.001e-3 * 0.03 * (1.0e4 + 0.45 * 8331.9);
   const auto& last = r.history.back();
   EXPECT_EQ(last[4], last[3]) << "every point slips";
-  EXPECT_NEAR(last[0], at_limit, 1e-6 * at_limit) << "the slip limit, not a folded root";
+  EXPECT_NEAR(last[0], P, 5e-7 * P) << "the slip limit, not a folded root";
 }
 
 }  // namespace

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "CaseRunner.h"
 
@@ -150,6 +151,45 @@ TEST_P(SlidingBlock3d, JumpsFromStickToSlipInOneIncrement) {
   overrides.push_back("bodies.block.material.poisson_ratio=0");
   expect_stick_to_slip_in_one_increment(run_block("sliding_block_3d.yaml", GetParam(), overrides), kPoints3d,
                                         kStickPressed3d);
+}
+
+// Newton's order in 3-D contact (issue 14 item 2): the press (10 kPa, every
+// point sticking but the corners) and the one-increment drag to full slip,
+// with exact linear solves (a double-precision LU afresh at every iteration,
+// so the order is Newton's, not the inexact solver's). Reference: quadratic
+// convergence of Newton's method with an exact, Lipschitz tangent near the
+// solution (Dennis & Schnabel 1996, Thm. 5.2.1). The order is measured on
+// the residuals relative to the increment's first, rho_k = r_k / r_0, as
+// log rho_k+1 / log rho_k over the last two iterations (the slip increment
+// reaches round-off, 3e-14, in its last one, so the three-residual estimate
+// of the 2-D test would only see the active-set iterations before it).
+// Measured: press 2.10 (three-residual estimate); drag 1.97 and 1.87.
+// nts and nts_stabilised give the same iterates here (flat, non-matching
+// facets, no vertex crossing), so one scheme is run.
+TEST(SlidingBlock3dNewton, ConvergesQuadraticallyInStickAndSlip) {
+  std::vector<std::string> overrides = kOneIncrementDrag;
+  for (const char* o : {"bodies.block.material.poisson_ratio=0", "solver.newton.stick_iterations=0",
+                        "solver.newton.relative_tolerance=1e-15", "solver.newton.absolute_tolerance=1e-9",
+                        "solver.linear.type=direct", "solver.linear.reuse_factors=false",
+                        "solver.linear.factor_precision=double", "steps.0.dt=1", "steps.2.end_time=2.01",
+                        "steps.3.end_time=2.02"})
+    overrides.emplace_back(o);
+  const CaseResult r = run_block("sliding_block_3d.yaml", "nts_stabilised", overrides);
+  ASSERT_EQ(r.report.status, RunStatus::completed) << r.report.message;
+  const std::size_t press = row_at(r, 1.0), drag = row_at(r, 2.0);
+  ASSERT_GE(r.history[press][n_stick], kStickPressed3d);
+  ASSERT_EQ(r.history[drag][n_slip], kPoints3d);
+  const double o_press = order(r.residuals[press]);
+  const std::vector<double>& res = r.residuals[drag];
+  ASSERT_GE(res.size(), 4u);
+  const std::size_t n = res.size();
+  const double rho1 = res[n - 3] / res.front(), rho2 = res[n - 2] / res.front(), rho3 = res[n - 1] / res.front();
+  const double o1 = std::log(rho2) / std::log(rho1), o2 = std::log(rho3) / std::log(rho2);
+  std::printf("[ measured ] press order %.2f; drag relative residuals %.2e %.2e %.2e, orders %.2f %.2f\n", o_press,
+              rho1, rho2, rho3, o1, o2);
+  EXPECT_GT(o_press, 1.8);
+  EXPECT_GT(o1, 1.8);
+  EXPECT_GT(o2, 1.7) << "the last iteration ends at round-off";
 }
 
 INSTANTIATE_TEST_SUITE_P(Schemes, SlidingBlock3d, ::testing::Values("nts", "nts_stabilised"));

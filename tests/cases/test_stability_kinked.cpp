@@ -53,13 +53,14 @@ TEST(StabilityKinked, StabilisedCompletesWithoutCutBacksWhereClassicFails) {
   const CaseResult stabilised = kinked("nts_stabilised");
   ASSERT_EQ(stabilised.report.status, RunStatus::completed) << stabilised.report.message;
   EXPECT_EQ(stabilised.report.cutbacks, 0);
+  // REGRESSION bound (docs/verification.md, "Regressions"): a recorded count.
   EXPECT_LE(max_iterations_per_increment(stabilised), 12);
   ASSERT_FALSE(stabilised.times.empty());
   EXPECT_NEAR(stabilised.times.back(), 2.0, 1e-12) << "the whole slide";
 
   const CaseResult classic = kinked("nts");
   EXPECT_NE(classic.report.status, RunStatus::completed) << "the classic scheme got through the press this time";
-  EXPECT_GE(classic.report.cutbacks, 4);
+  EXPECT_GE(classic.report.cutbacks, 4);  // REGRESSION bound: the recorded count
   EXPECT_TRUE(classic.times.empty() || classic.times.back() < 1.0) << "it stops in the press, at the apex vertex";
 }
 

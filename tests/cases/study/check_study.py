@@ -5,16 +5,20 @@ variant that fails to converge as a row (status not_converged, its message),
 not as a crash (issue 5, item 4).
 
 Runs pullout_schemes_reduced.yaml (ntn, nts_stabilised and line_element on the
-coarse pull-out, and one variant forced to fail) and checks the errors against
-the shear-lag closed forms (Cox 1952; cases/studies/pullout_schemes/reference.py:
-K = E A beta tanh(beta L) = 9511.0 N/m, P = 2 pi r L (c + mu p) = 2.5943 N):
-  ntn, line_element   stiffness within 1 %, peak within 0.1 % (measured 0.35 %
-                      and 0.37 %; 4e-5 and 6e-6)
-  nts_stabilised      stiffness within 12 %, peak within 6 % (measured 9.6 %,
-                      5.3 %: the slave node at the hole's mouth leaves the hole
-                      in the first increment, taking its half cell, 1/20 of
-                      the length on this mesh; the error falls as the cell size,
-                      see cases/studies/pullout_schemes.md)
+coarse pull-out, n = 10 cells along the root, and one variant forced to fail)
+and checks the errors against the shear-lag closed forms (Cox 1952;
+cases/studies/pullout_schemes/reference.py: K = E A beta tanh(beta L) =
+9511.02 N/m, P = 2 pi r L (c + mu p) = 2.594284 N):
+  ntn            stiffness 1 % (measured 0.35 %, mesh), peak 5e-4 (measured 4e-5)
+  line_element   stiffness 1 % (measured 0.37 %, mesh), peak 1e-6 (measured
+                 2e-8: the trapezoidal tributary lengths are exact here)
+  nts_stabilised peak against P (1 - 1/(2n)): the slave node at the hole's
+                 mouth leaves the hole in the first increment, taking its half
+                 cell; measured -0.35 %, asserted 1 %. Its stiffness, 9.6 %
+                 off at n = 10 (the error falls with the cell size, see
+                 cases/studies/pullout_schemes.md), is held by a REGRESSION
+                 bound of 12 %, a recorded value, not a closed form
+                 (docs/verification.md, "Regressions").
 Usage: check_study.py RHIZO STUDY.yaml OUT_DIR
 """
 import csv
@@ -35,8 +39,11 @@ if os.path.exists(path):
 else:
     failures.append("no study.csv")
 
-bounds = {"ntn": (0.01, 1e-3), "line_element": (0.01, 1e-3), "nts_stabilised": (0.12, 0.06)}
-for scheme, (k_bound, p_bound) in bounds.items():
+P, n = 2.594284, 10
+# scheme: (stiffness bound, peak bound, the peak's reference relative to P)
+bounds = {"ntn": (0.01, 5e-4, 1.0), "line_element": (0.01, 1e-6, 1.0),
+          "nts_stabilised": (0.12, 0.01, 1.0 - 1.0 / (2 * n))}
+for scheme, (k_bound, p_bound, share) in bounds.items():
     r = rows.get(scheme)
     if r is None:
         failures.append(f"no row for {scheme}")
@@ -44,7 +51,10 @@ for scheme, (k_bound, p_bound) in bounds.items():
     if r["status"] != "completed":
         failures.append(f"{scheme}: status {r['status']} ({r['message']})")
         continue
-    k, p = float(r["stiffness_error"]), float(r["peak_error"])
+    k = float(r["stiffness_error"])
+    with open(os.path.join(out, r["directory"], "history.csv"), newline="") as f:
+        peak = max(float(h["pull_force"]) for h in csv.DictReader(f))
+    p = abs(peak / (share * P) - 1)
     if not k < k_bound:
         failures.append(f"{scheme}: stiffness_error {k:.4g} not below {k_bound}")
     if not p < p_bound:

@@ -28,7 +28,7 @@ study:
         - [[1, 10], [2, 10], 10, [{name: pull, end_time: 1, dt: 0.02, dt_max: 0.05}], 25]
         - [[1, 10], [2, 10], 10, [{name: pull, end_time: 1, dt: 0.5, dt_min: 0.5, dt_max: 0.5}], 2]
   metrics:
-    - {name: stiffness_error, initial_slope: pull_force, x: head_uy, reference: 9511.0}
-    - {name: peak_error, peak: pull_force, reference: 2.5943}
+    - {name: stiffness_error, initial_slope: pull_force, x: head_uy, reference: 9511.02}
+    - {name: peak_error, peak: pull_force, reference: 2.594284}
   charts: {accuracy: peak_error, color: scheme, curves: {x: head_uy, y: pull_force}}
 output: {directory: out/study_pullout_schemes_reduced}
