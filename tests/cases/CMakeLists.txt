@@ -76,6 +76,16 @@ if(RHIZO_H5PY_PYTHON)
                    ${MPIEXEC_EXECUTABLE})
   set_tests_properties(cases.pullout_geostatic_elastic PROPERTIES LABELS "cases;mpi" PROCESSORS 2 TIMEOUT 300)
 endif()
+# The CalculiX comparison of cases/pullout_3d at n = 4 (heavy: about a
+# minute; needs Debian's calculix-ccx, and the gmsh command for the deck).
+find_program(RHIZO_CCX ccx)
+find_program(RHIZO_GMSH gmsh)
+if(RHIZO_CCX AND RHIZO_GMSH AND Python3_FOUND)
+  add_test(NAME heavy.calculix_pullout_3d
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_calculix.py $<TARGET_FILE:rhizo> ${RHIZO_CCX}
+                   ${PROJECT_SOURCE_DIR}/cases/pullout_3d ${CMAKE_CURRENT_BINARY_DIR}/calculix)
+  set_tests_properties(heavy.calculix_pullout_3d PROPERTIES LABELS heavy PROCESSORS 2 TIMEOUT 900)
+endif()
 if(MPIEXEC_EXECUTABLE AND Python3_FOUND)
   # Serial against 2 ranks with plasticity (modified Cam-clay footing).
   add_test(NAME mpi.serial_equals_parallel_plastic
