@@ -398,6 +398,17 @@ TEST_P(ContactSchemeContract, RigidMasterMotionPlusSlaveMotion) {
 }
 
 
+/// An empty scene for an embedded scheme: one linear soil cell (quad4 in
+/// plane strain, hex8 in 3-D) to be filled by the test.
+ContactScene embedded_scene(int dim) {
+  ContactScene sc;
+  sc.dim = dim;
+  sc.geometry = dim == 3 ? Geometry::solid : Geometry::plane_strain;
+  sc.nodes_per_cell = dim == 3 ? 8 : 4;
+  sc.cell_type = dim == 3 ? rhizo::MasterCellType::hex8 : rhizo::MasterCellType::quad4;
+  return sc;
+}
+
 // Embedded schemes (embeds(): line_element). A root node inside one soil cell
 // with random weights, tangent and motion: the derivatives of q and of the
 // tied components match central differences, the point's nodes are the root
@@ -408,11 +419,7 @@ TEST_P(ContactSchemeContract, EmbeddedKinematics) {
     for (int trial = 0; trial < kTrials; ++trial) {
       std::mt19937 rng(500u + 10u * static_cast<unsigned>(dim) + static_cast<unsigned>(trial));
       std::uniform_real_distribution<double> u(-1.0, 1.0);
-      ContactScene sc;
-      sc.dim = dim;
-      sc.geometry = dim == 3 ? Geometry::solid : Geometry::plane_strain;
-      sc.nodes_per_cell = dim == 3 ? 8 : 4;
-      sc.cell_type = dim == 3 ? rhizo::MasterCellType::hex8 : rhizo::MasterCellType::quad4;
+      ContactScene sc = embedded_scene(dim);
       for (int a = 0; a < sc.nodes_per_cell; ++a) {
         Vec3 X(a & 1 ? 1.0 : -1.0, a & 2 ? 1.0 : -1.0, dim == 3 ? (a & 4 ? 1.0 : -1.0) : 0.0);
         for (int i = 0; i < dim; ++i) X[i] += 0.1 * u(rng);
@@ -495,11 +502,7 @@ TEST(LineElementPressure, IsTheSoilStressAveragedAroundThePerimeter) {
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   for (int dim : {2, 3}) {
     for (int trial = 0; trial < 8; ++trial) {
-      ContactScene sc;
-      sc.dim = dim;
-      sc.geometry = dim == 3 ? Geometry::solid : Geometry::plane_strain;
-      sc.nodes_per_cell = dim == 3 ? 8 : 4;
-      sc.cell_type = dim == 3 ? rhizo::MasterCellType::hex8 : rhizo::MasterCellType::quad4;
+      ContactScene sc = embedded_scene(dim);
       for (int a = 0; a < sc.nodes_per_cell; ++a) {
         sc.add_master(Vec3(a & 1 ? 1.0 : -1.0, a & 2 ? 1.0 : -1.0, dim == 3 ? (a & 4 ? 1.0 : -1.0) : 0.0));
         sc.cells.push_back(a);
