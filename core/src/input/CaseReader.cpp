@@ -1240,6 +1240,12 @@ static Model read_case_impl(const std::string& path, const CaseOptions& options,
         else range.last_step = idx;
       }
     }
+    // A value that does not depend on t ramps over its first step (Abaqus's
+    // default for static steps), unless `amplitude: instant` (Model::ramp).
+    if (auto a = r.text("amplitude", std::nullopt, false, {"ramp", "instant"})) {
+      range.ramp = *a == "ramp";
+      range.ramp_given = true;
+    }
     return range;
   };
 

@@ -34,18 +34,21 @@ Expression::Expression(double constant) : constant_(constant) {
 Expression::Expression(const std::string& text) : text_(text) {
   try {
     parser_ = std::make_unique<Parser>(text);
+    uses_time_ = parser_->parser.GetUsedVar().count("t") != 0;
   } catch (const mu::Parser::exception_type& e) {
     throw std::invalid_argument("invalid expression '" + text + "': " + e.GetMsg());
   }
 }
 
-Expression::Expression(const Expression& other) : constant_(other.constant_), text_(other.text_) {
+Expression::Expression(const Expression& other)
+    : constant_(other.constant_), uses_time_(other.uses_time_), text_(other.text_) {
   if (other.parser_) parser_ = std::make_unique<Parser>(other.text_);
 }
 
 Expression& Expression::operator=(const Expression& other) {
   if (this != &other) {
     constant_ = other.constant_;
+    uses_time_ = other.uses_time_;
     text_ = other.text_;
     parser_ = other.parser_ ? std::make_unique<Parser>(other.text_) : nullptr;
   }

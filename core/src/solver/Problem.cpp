@@ -277,14 +277,26 @@ void Problem::build_dirichlet(int step) {
 void Problem::apply_constraints(int step, double time) {
   build_dirichlet(step);
   const int d = dim();
+  // The displacement at the start of the step, from which a ramped condition
+  // that starts in this step moves to its value (the last converged state
+  // when the step's first increment is applied).
+  if (step != step_start_index_) {
+    u_step_start_ = u_old_;
+    step_start_index_ = step;
+  }
   for (std::size_t g = 0; g < u_.size(); ++g)
     if (element_free_[g]) u_[g] = 0.0;
   for (const auto& bc : model_.displacements) {
     if (!bc.steps.active(step)) continue;
     for (int n : bc.nodes) {
       const Vec3& X = model_.mesh.nodes[n];
-      for (int i = 0; i < d; ++i)
-        if (bc.value[i]) u_[static_cast<std::size_t>(n) * d + i] = (*bc.value[i])(X[0], X[1], X[2], time);
+      for (int i = 0; i < d; ++i) {
+        if (!bc.value[i]) continue;
+        const std::size_t g = static_cast<std::size_t>(n) * d + i;
+        const double target = (*bc.value[i])(X[0], X[1], X[2], time);
+        const double r = model_.ramp(bc.steps, *bc.value[i], step, time);
+        u_[g] = r == 1.0 ? target : u_step_start_[g] + r * (target - u_step_start_[g]);
+      }
     }
   }
 }
@@ -450,10 +462,11 @@ Status Problem::assemble(int step, double time, double dt) {
         if (traction) {
           values[a].setZero();
           for (int i = 0; i < d; ++i)
-            if (model_.tractions[fl.index].value[i])
-              values[a][i] = (*model_.tractions[fl.index].value[i])(X[a][0], X[a][1], X[a][2], time);
+            if (const auto& v = model_.tractions[fl.index].value[i])
+              values[a][i] = model_.ramp(range, *v, step, time) * (*v)(X[a][0], X[a][1], X[a][2], time);
         } else {
-          pressure[a] = model_.pressures[fl.index].value(X[a][0], X[a][1], X[a][2], time);
+          const Expression& v = model_.pressures[fl.index].value;
+          pressure[a] = model_.ramp(range, v, step, time) * v(X[a][0], X[a][1], X[a][2], time);
         }
       }
       fin.X = X.data();
@@ -562,6 +575,9 @@ std::string store_name(const Model& model, const BlockStore& s) {
 
 void Problem::save(ArchiveWriter& ar) const {
   ar.put("displacement", u_old_);
+  // The start of the current step, for the conditions that ramp over it.
+  ar.put("step start index", static_cast<long long>(step_start_index_));
+  ar.put("step start displacement", u_step_start_.empty() ? u_old_ : u_step_start_);
   ar.put("stores", stores_.size());
   for (const BlockStore& s : stores_) {
     const std::string name = store_name(model_, s);
@@ -577,6 +593,8 @@ void Problem::save(ArchiveWriter& ar) const {
 void Problem::load(ArchiveReader& ar) {
   u_old_ = ar.get_vector<double>("displacement", u_.size());
   u_ = u_old_;
+  step_start_index_ = static_cast<int>(ar.get<long long>("step start index"));
+  u_step_start_ = ar.get_vector<double>("step start displacement", u_.size());
   if (ar.get<std::size_t>("stores") != stores_.size()) ar.fail("the number of element blocks differs from the case's");
   for (BlockStore& s : stores_) {
     const std::string name = store_name(model_, s);

@@ -289,6 +289,17 @@ RunReport Solver::run(const Observer& on_increment, const StateObserver& on_stat
           std::ostringstream os;
           os << "step '" << step.name << "' did not converge at t = " << t_new << " (" << why
              << ") even with dt = " << dt_try << " (dt_min = " << step.dt_min << ")";
+          // Conditions applied in full at this step's first increment: no dt
+          // reduces them, so the cut-backs could not help (issue 15).
+          const std::vector<std::string> instant = model.instant_conditions(s);
+          if (!instant.empty()) {
+            os << "; the condition" << (instant.size() > 1 ? "s" : "") << " on";
+            for (std::size_t k = 0; k < instant.size(); ++k) os << (k ? ", '" : " '") << instant[k] << "'";
+            os << (instant.size() > 1 ? " have" : " has")
+               << " amplitude: instant and a value that does not depend on t, so every increment of the step "
+                  "applies it in full and a smaller dt does not reduce it (use the default amplitude: ramp, or "
+                  "write the value in t)";
+          }
           // Collapse: along a load ramp the displacement rate is the inverse of
           // the secant stiffness of the load path (the current stiffness
           // parameter of Bergan, Horrigmoe, Brakeland & Soreide 1978, IJNME

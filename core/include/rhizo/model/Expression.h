@@ -24,11 +24,14 @@ public:
 
   double operator()(double x, double y, double z, double t) const;
   bool is_constant() const { return parser_ == nullptr; }
+  /// True if the expression uses the time t (a number never does).
+  bool depends_on_time() const { return uses_time_; }
   const std::string& text() const { return text_; }
 
 private:
   struct Parser;
   double constant_ = 0.0;
+  bool uses_time_ = false;
   std::string text_;
   std::unique_ptr<Parser> parser_;
 };

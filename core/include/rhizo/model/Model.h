@@ -30,6 +30,15 @@ class PluginManager;
 struct StepRange {
   int first_step = 0;
   int last_step = std::numeric_limits<int>::max();
+  /// `amplitude: ramp` (as Abaqus's static steps): a value that does not
+  /// depend on t ramps linearly over the first step the condition is active
+  /// in, from its value at the end of the previous step (a load: 0; a
+  /// displacement: the node's displacement then). `instant`: in full at once.
+  /// Not given: ramp, except in the first step of a model with an initial
+  /// stress, whose conditions hold that state in equilibrium from the start
+  /// (Model::ramp).
+  bool ramp = true;
+  bool ramp_given = false;
   bool active(int step) const { return step >= first_step && step <= last_step; }
 };
 
@@ -254,6 +263,47 @@ struct Model {
   std::shared_ptr<const PluginManager> plugins;  ///< keeps the plugin libraries alive
 
   int dim() const { return mesh.dim; }
+
+  /// The share of its step's change that a boundary value reached at `time`
+  /// in step `step` (StepRange::ramp): (t - t_start) / (t_end - t_start) in
+  /// the first step of a ramped condition whose value does not depend on t,
+  /// 1 otherwise.
+  double ramp(const StepRange& range, const Expression& value, int step, double time) const {
+    const bool ramped = range.ramp_given ? range.ramp : !(step == 0 && has_initial_stress());
+    if (!ramped || step != range.first_step || value.depends_on_time() || step < 0 ||
+        step >= static_cast<int>(steps.size()))
+      return 1.0;
+    const double t0 = step == 0 ? 0.0 : steps[static_cast<std::size_t>(step) - 1].end_time;
+    const double t1 = steps[static_cast<std::size_t>(step)].end_time;
+    return std::clamp((time - t0) / (t1 - t0), 0.0, 1.0);
+  }
+
+  /// True if a body starts from an initial stress (initial_stress:).
+  bool has_initial_stress() const {
+    return std::any_of(bodies.begin(), bodies.end(),
+                       [](const Body& b) { return b.initial_stress.type != InitialStress::Type::none; });
+  }
+
+  /// The boundaries of the conditions that start in step `step` with
+  /// `amplitude: instant` and a component that does not depend on t: they are
+  /// applied in full whatever dt is (the failure message names them).
+  std::vector<std::string> instant_conditions(int step) const {
+    std::vector<std::string> out;
+    const bool instant_default = step == 0 && has_initial_stress();
+    const auto add = [&](const StepRange& r, const std::string& boundary, bool constant_part) {
+      const bool ramped = r.ramp_given ? r.ramp : !instant_default;
+      if (!ramped && r.first_step == step && constant_part) out.push_back(boundary);
+    };
+    const auto any_constant = [](const std::array<std::optional<Expression>, 3>& v) {
+      for (const auto& e : v)
+        if (e && !e->depends_on_time()) return true;
+      return false;
+    };
+    for (const auto& bc : displacements) add(bc.steps, bc.boundary, any_constant(bc.value));
+    for (const auto& bc : tractions) add(bc.steps, bc.boundary, any_constant(bc.value));
+    for (const auto& bc : pressures) add(bc.steps, bc.boundary, !bc.value.depends_on_time());
+    return out;
+  }
 
   /// The fields for a plugin's external_variables(), in the same order.
   /// Throws std::logic_error for a name that is not defined (the reader
