@@ -95,8 +95,10 @@ bool Solver::newton(int step, double time, double dt, std::vector<double>& resid
     auto& u = problem_.displacement();
     u_prev = u;
     // Safeguarded step: the full Newton step is taken unless the trial state
-    // is inadmissible (det F <= 0, a failed return mapping) or its residual
-    // is not finite; then the step is halved, up to 5 times. A norm- or
+    // is inadmissible (det F <= 0) or its residual is not finite; then the
+    // step is halved, up to 5 times. A failed return mapping (not_converged)
+    // is not retried on a shorter step: the attempt fails at once and the
+    // time step is cut back (Solver::run). A norm- or
     // energy-based search was tried and rejected: on nearly incompressible
     // problems the residual legitimately spikes after the first full step,
     // and such searches stall Newton there (Cook's membrane: 11 vs 6
