@@ -1324,8 +1324,8 @@ static Model read_case_impl(const std::string& path, const CaseOptions& options,
     model.newton.displacement_tolerance = n.real("displacement_tolerance", 1e-10, Range::open(0, 1)).value();
     model.newton.stick_iterations = n.integer("stick_iterations", 8, Range::closed(0, 1000)).value();
     // In 3-D the solves are iterative (GMRES on reused factors, or Krylov):
-    // an inexact Newton halves their cost (3-D pull-out at 68k DOFs: 178 s ->
-    // 97 s, docs/performance.md §11e). In 2-D they are direct, and exact.
+    // an inexact Newton about halves their cost (measured on the 3-D
+    // pull-out, docs/performance.md §11e). In 2-D they are direct, and exact.
     model.newton.forcing =
         n.text("forcing", model.mesh.dim == 3 ? "eisenstat_walker" : "fixed", false, {"fixed", "eisenstat_walker"})
             .value();
@@ -1343,19 +1343,19 @@ static Model read_case_impl(const std::string& path, const CaseOptions& options,
     ls.riluk_level = l.integer("riluk_level", 1, Range::closed(0, 10)).value();
     ls.schwarz_overlap = l.integer("schwarz_overlap", 1, Range::closed(0, 10)).value();
     ls.direct_solver = l.text("direct_solver", "mumps", false, {"mumps", "klu2"}).value();
-    // Direct fill grows much faster in 3-D. KLU2 (no supernodes): 0.44 s at 4k
-    // DOFs, 40 s at 28k. MUMPS with reused factors: 218k DOFs of the 3-D
-    // pull-out in 5.6 GB, where gmres + ilut stalls on the contact tangent
-    // (docs/performance.md §11). So the default depends on both.
+    // Direct fill grows much faster in 3-D: KLU2 (no supernodes) does not
+    // scale past a few 10k DOFs, MUMPS with reused factors does, where gmres
+    // + ilut stalls on the contact tangent (measured in docs/performance.md
+    // §11). So the default depends on both.
     // Reused factors pay where a factorisation is dear, in 3-D; in 2-D MUMPS
     // refactorises faster than GMRES iterates on old factors (uniaxial_2d:
     // 14 GMRES iterations per Newton iteration at 30 DOFs).
     ls.reuse_factors = l.flag("reuse_factors", model.mesh.dim == 3).value();
     ls.reuse_max_iterations = l.integer("reuse_max_iterations", 20, Range::closed(1, 1000)).value();
-    // Single-precision factors precondition the same GMRES: at 218k DOFs of
-    // the 3-D pull-out, factorisation 122 -> 59 s and GMRES 94 -> 49 s on 2
-    // ranks, same answer (docs/performance.md §11g). In 2-D, where the LU
-    // solves directly (no reuse_factors), exact factors skip GMRES.
+    // Single-precision factors precondition the same GMRES: on the 3-D
+    // pull-out they halve the factorisations and the GMRES time, with the
+    // same answer (docs/performance.md §11g). In 2-D, where the LU solves
+    // directly (no reuse_factors), exact factors skip GMRES.
     ls.factor_precision =
         l.text("factor_precision", ls.reuse_factors ? "single" : "double", false, {"double", "single"}).value();
     ls.blr_tolerance = l.real("blr_tolerance", 0.0, Range::closed(0.0, 0.1)).value();

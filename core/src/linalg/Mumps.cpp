@@ -49,8 +49,8 @@ constexpr int kUnsymmetric = 0; // SYM: frictional contact makes K unsymmetric
 // MUMPS's main real array S (factors and the stack of active fronts) handed
 // in as WK_USER, and kept between factorisations and between Mumps objects
 // (a contact graph rebuild makes a new one). Left to MUMPS, S is allocated
-// afresh at every factorisation, and first touching its pages cost about 16 s
-// of a 36 s factorisation at 207k DOFs on this machine (1.5M page faults;
+// afresh at every factorisation, and first touching its pages took almost
+// half of a factorisation at 207k DOFs (page faults; measured in
 // docs/performance.md §11e). One object holds it at a time; another one
 // alive at the same time lets MUMPS allocate its own.
 struct Workspace {
