@@ -87,8 +87,11 @@ TEST(LoadRamp, TheRampedFiniteStrainLoadCompletes) {
                                  {"bodies.block.material={model: neo_hookean, young_modulus: 1.0e6, poisson_ratio: 0.3}",
                                   "boundary_conditions.2.traction.y=-6.0e5", "boundary_conditions.3.displacement.y=-0.3"});
   ASSERT_EQ(r.report.status, RunStatus::completed) << r.report.message;
-  for (std::size_t k = 0; k < r.times.size(); ++k)
-    if (std::abs(r.times[k] - 1.0) < 1e-12) EXPECT_NEAR(r.history[k][base_fy], 6.0e5 * kArea, 1e-6 * 6.0e5);
+  for (std::size_t k = 0; k < r.times.size(); ++k) {
+    if (std::abs(r.times[k] - 1.0) < 1e-12) {
+      EXPECT_NEAR(r.history[k][base_fy], 6.0e5 * kArea, 1e-6 * 6.0e5);
+    }
+  }
 }
 
 }  // namespace

@@ -288,14 +288,16 @@ void Problem::apply_constraints(int step, double time) {
     if (element_free_[g]) u_[g] = 0.0;
   for (const auto& bc : model_.displacements) {
     if (!bc.steps.active(step)) continue;
+    std::array<double, 3> r{1.0, 1.0, 1.0};  // the ramp of each component
+    for (int i = 0; i < d; ++i)
+      if (bc.value[i]) r[static_cast<std::size_t>(i)] = model_.ramp(bc.steps, *bc.value[i], step, time);
     for (int n : bc.nodes) {
       const Vec3& X = model_.mesh.nodes[n];
       for (int i = 0; i < d; ++i) {
         if (!bc.value[i]) continue;
         const std::size_t g = static_cast<std::size_t>(n) * d + i;
-        const double target = (*bc.value[i])(X[0], X[1], X[2], time);
-        const double r = model_.ramp(bc.steps, *bc.value[i], step, time);
-        u_[g] = r == 1.0 ? target : u_step_start_[g] + r * (target - u_step_start_[g]);
+        const double target = (*bc.value[i])(X[0], X[1], X[2], time), ri = r[static_cast<std::size_t>(i)];
+        u_[g] = ri == 1.0 ? target : u_step_start_[g] + ri * (target - u_step_start_[g]);
       }
     }
   }
@@ -455,6 +457,13 @@ Status Problem::assemble(int step, double time, double dt) {
     fin.thickness = model_.thickness;
     std::array<Vec3, kMaxNodes> values{};
     std::array<double, kMaxNodes> pressure{};
+    // The ramp of each component (or of the pressure), once per load.
+    std::array<double, 3> ramp{1.0, 1.0, 1.0};
+    for (int i = 0; i < (traction ? d : 1); ++i) {
+      const Expression* v = traction ? (model_.tractions[fl.index].value[i] ? &*model_.tractions[fl.index].value[i] : nullptr)
+                                     : &model_.pressures[fl.index].value;
+      if (v) ramp[static_cast<std::size_t>(i)] = model_.ramp(range, *v, step, time);
+    }
     for (int f : fl.facets) {
       const int* fn = ss.facets.data() + f * nn;
       gather(fn, nn, X.data());
@@ -463,10 +472,10 @@ Status Problem::assemble(int step, double time, double dt) {
           values[a].setZero();
           for (int i = 0; i < d; ++i)
             if (const auto& v = model_.tractions[fl.index].value[i])
-              values[a][i] = model_.ramp(range, *v, step, time) * (*v)(X[a][0], X[a][1], X[a][2], time);
+              values[a][i] = ramp[static_cast<std::size_t>(i)] * (*v)(X[a][0], X[a][1], X[a][2], time);
         } else {
           const Expression& v = model_.pressures[fl.index].value;
-          pressure[a] = model_.ramp(range, v, step, time) * v(X[a][0], X[a][1], X[a][2], time);
+          pressure[a] = ramp[0] * v(X[a][0], X[a][1], X[a][2], time);
         }
       }
       fin.X = X.data();

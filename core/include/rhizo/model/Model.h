@@ -269,13 +269,18 @@ struct Model {
   /// the first step of a ramped condition whose value does not depend on t,
   /// 1 otherwise.
   double ramp(const StepRange& range, const Expression& value, int step, double time) const {
-    const bool ramped = range.ramp_given ? range.ramp : !(step == 0 && has_initial_stress());
-    if (!ramped || step != range.first_step || value.depends_on_time() || step < 0 ||
+    if (!ramps(range, step) || step != range.first_step || value.depends_on_time() || step < 0 ||
         step >= static_cast<int>(steps.size()))
       return 1.0;
     const double t0 = step == 0 ? 0.0 : steps[static_cast<std::size_t>(step) - 1].end_time;
     const double t1 = steps[static_cast<std::size_t>(step)].end_time;
     return std::clamp((time - t0) / (t1 - t0), 0.0, 1.0);
+  }
+
+  /// Whether a condition ramps in step `step` (StepRange::ramp): as given,
+  /// else yes, except in the first step of a model with an initial stress.
+  bool ramps(const StepRange& range, int step) const {
+    return range.ramp_given ? range.ramp : !(step == 0 && has_initial_stress());
   }
 
   /// True if a body starts from an initial stress (initial_stress:).
@@ -289,10 +294,8 @@ struct Model {
   /// applied in full whatever dt is (the failure message names them).
   std::vector<std::string> instant_conditions(int step) const {
     std::vector<std::string> out;
-    const bool instant_default = step == 0 && has_initial_stress();
     const auto add = [&](const StepRange& r, const std::string& boundary, bool constant_part) {
-      const bool ramped = r.ramp_given ? r.ramp : !instant_default;
-      if (!ramped && r.first_step == step && constant_part) out.push_back(boundary);
+      if (!ramps(r, step) && r.first_step == step && constant_part) out.push_back(boundary);
     };
     const auto any_constant = [](const std::array<std::optional<Expression>, 3>& v) {
       for (const auto& e : v)
