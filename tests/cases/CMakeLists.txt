@@ -110,3 +110,13 @@ add_test(NAME cases.passive_wall
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_passive_wall.py $<TARGET_FILE:rhizo>
                  ${PROJECT_SOURCE_DIR}/cases/passive_wall ${CMAKE_CURRENT_BINARY_DIR}/passive_wall)
 set_tests_properties(cases.passive_wall PROPERTIES LABELS cases TIMEOUT 300)
+# Suction-controlled and wet-dry pull-out (cases/pullout_suction; issue 13
+# item 3): mohr_coulomb_vilar against 2 pi r L (c(s) + mu p), stick to slip
+# on wetting, a water-table profile of suction (h5py for the slip paths).
+if(RHIZO_H5PY_PYTHON)
+  add_test(NAME cases.pullout_suction
+           COMMAND ${RHIZO_H5PY_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_pullout_suction.py $<TARGET_FILE:rhizo>
+                   ${PROJECT_SOURCE_DIR}/cases/pullout_suction ${PROJECT_SOURCE_DIR}/cases/studies/pullout_suction.yaml
+                   ${CMAKE_CURRENT_BINARY_DIR}/pullout_suction)
+  set_tests_properties(cases.pullout_suction PROPERTIES LABELS cases TIMEOUT 300)
+endif()
