@@ -120,3 +120,10 @@ if(RHIZO_H5PY_PYTHON)
                    ${CMAKE_CURRENT_BINARY_DIR}/pullout_suction)
   set_tests_properties(cases.pullout_suction PROPERTIES LABELS cases TIMEOUT 300)
 endif()
+# The flagship (cases/pullout_geostatic/plastic_mcv.yaml; issue 13 item 4):
+# an mc_dp soil from k0 that stays elastic, a mohr_coulomb_vilar interface at
+# a set suction, P = 2 pi r L c(s) + mu N.
+add_test(NAME cases.flagship_pullout_plastic_mcv
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_pullout_plastic_mcv.py $<TARGET_FILE:rhizo>
+                 ${PROJECT_SOURCE_DIR}/cases/pullout_geostatic/plastic_mcv.yaml ${CMAKE_CURRENT_BINARY_DIR}/flagship)
+set_tests_properties(cases.flagship_pullout_plastic_mcv PROPERTIES LABELS cases TIMEOUT 120)
