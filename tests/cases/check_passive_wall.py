@@ -24,6 +24,19 @@ and psi = phi (associated), k0 initial stress, E / c = 2e6.
    (graded towards the toe) the plateau is within 5 % of P_p (issue 13's
    bar; measured +4.14 %, the README's refinement table), and flat over the
    last quarter of the push (measured spread 1.2e-4 of P_p, asserted 1.5e-3).
+3. rough.yaml, a perfectly rough wall (u_y = 0 on the wall: delta = phi,
+   adhesion c) H deep in a 2H soil, weightless under a surcharge q = 10 kPa.
+   Reference: the closed-form passive coefficient behind a vertical wall
+   with friction delta, weightless soil (stress characteristics, Sokolovskii
+   1965; Lancellotta 2002, Geotechnique 52(8):617-619)
+       K_pq = cos d [cos d + sqrt(sin^2 phi - sin^2 d)] / (1 - sin phi) exp(2 theta tan phi),
+       2 theta = asin(sin d / sin phi) + d,
+   with cohesion by corresponding states: P_n = H [K_pq (q + c cot phi) - c cot phi]
+   = 85 130 N/m at phi = d = 30 deg (K_pq = 5.026). At the documented mesh the
+   normal thrust is within 5 % (issue 13's bar; measured +3.60 % at 15 934
+   DOFs; +6.86, +4.92, +3.60 % at 4k, 8k, 16k DOFs, O(h), extrapolating to
+   +0.4 %: the README's refinement table). The shear on the wall,
+   H K_pq (q + c cot phi) tan d, is reported (+3.9 %), not asserted.
 
 usage: check_passive_wall.py RHIZO CASE_DIR WORK
 """
@@ -57,6 +70,13 @@ def run(case, name, phi):
     return [float(r["wall_ux"]) for r in rows], [float(r["force"]) for r in rows]
 
 
+def run_rough():
+    out = os.path.join(work, "rough")
+    subprocess.run([rhizo, "run", os.path.join(case_dir, "rough.yaml"), "--out", out], check=True,
+                   stdout=subprocess.DEVNULL)
+    return out
+
+
 def line_fit(x, y):
     n = len(x)
     mx, my = sum(x) / n, sum(y) / n
@@ -85,4 +105,17 @@ e = tail[-1] / P - 1
 report(0 < e < 0.05, f"embedded, phi = 30: plateau {tail[-1]:.1f} N/m against Rankine {P:.1f} ({e:+.2%}, bar 5 %)")
 flat = (max(tail) - min(tail)) / P
 report(flat < 1.5e-3, f"embedded, phi = 30: the last quarter of the push is a plateau (spread {flat:.1e} of P_p, < 1.5e-3)")
+q = 1.0e4
+rows = list(csv.DictReader(open(os.path.join(run_rough(), "history.csv"))))
+phi = d_wall = math.radians(30)
+theta2 = math.asin(math.sin(d_wall) / math.sin(phi)) + d_wall
+K_pq = (math.cos(d_wall) * (math.cos(d_wall) + math.sqrt(max(0.0, math.sin(phi) ** 2 - math.sin(d_wall) ** 2)))
+        / (1 - math.sin(phi)) * math.exp(theta2 * math.tan(phi)))
+shift = c / math.tan(phi)
+P_n, T = H * (K_pq * (q + shift) - shift), H * K_pq * (q + shift) * math.tan(d_wall)
+e = float(rows[-1]["force"]) / P_n - 1
+report(0 < e < 0.05, f"rough, phi = delta = 30: normal thrust {float(rows[-1]['force']):.1f} N/m against "
+       f"{P_n:.1f} (K_pq = {K_pq:.4f}; {e:+.2%}, bar 5 %)")
+print(f"     rough: shear on the wall {-float(rows[-1]['shear']):.1f} N/m against {T:.1f} "
+      f"({-float(rows[-1]['shear']) / T - 1:+.2%}, reported)")
 sys.exit(1 if failed else 0)
