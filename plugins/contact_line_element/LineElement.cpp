@@ -12,8 +12,9 @@
 //   w = (x_s - X_s) - (x_bar - X_bar),   dw = w - w_old (over the step):
 //
 //   axial slip      dg_T = t . dw                   (the law's tangential slip)
-//   normal gap      g_N  = -p_0 / eps_N             (the law sees the confining
-//                                                    pressure p_0, below)
+//   contact pressure p_N = p_0, prescribed           (no gap: the law is handed
+//                                                    the confining pressure p_0,
+//                                                    below; InterfaceLaw.h)
 //   lateral tie     g_tie,k = n_k . w = 0           (a bilateral penalty spring
 //                                                    eps_N, applied by the host)
 //
@@ -144,7 +145,9 @@ public:
     out.nodes[0] = ContactNode{ContactNode::slave, slave};
     for (int a = 0; a < npc; ++a) out.nodes[static_cast<std::size_t>(1 + a)] = ContactNode{ContactNode::master, cell[a]};
     out.n_tangential = 1;
-    out.gap = -confining_pressure(s, is, t) / s.normal_penalty;
+    out.gap = 0.0;
+    out.pressure_prescribed = true;
+    out.prescribed_pressure = confining_pressure(s, is, t);
     out.slip_increment = {t.dot(dw), 0.0};
     out.normal = n[0];
     out.tangent = {t, Vec3::Zero()};

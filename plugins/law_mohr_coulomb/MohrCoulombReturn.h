@@ -7,6 +7,8 @@
 // Penalty-regularised Mohr-Coulomb friction with cohesion (thesis eqs. 8-12,
 // design §5; the elasto-plastic analogy of Wriggers 2006, ch. 5):
 //   normal     p_N = eps_N <-g_N>                        (g_N < 0: penetration)
+//              or p_N = the scheme's prescribed pressure (an embedded root;
+//              rhizo/sdk/InterfaceLaw.h): always closed, dp_N/dg_N = 0
 //   trial      t_T^tr = t_T^n + eps_T dg_T               (t_T^n from the old state)
 //   yield      f = |t_T^tr| - (mu p_N + c_eff)           (thesis eq. 8)
 //   cohesion   c_eff = c min(1, p_N / p_c),  p_c = onset c  (see "Cohesion onset")
@@ -17,7 +19,7 @@
 //
 // Consistent tangent (derivatives w.r.t. the inputs of this call, the old
 // state fixed):
-//   contact  dp_N/dg_N = -eps_N
+//   contact  dp_N/dg_N = -eps_N   (0 with a prescribed pressure, and so dt_T/dg_N)
 //   stick    dt_T/dg_N = 0,                    dt_T/d(dg_T) = eps_T I
 //   slip     dt_T/dg_N = -(mu + dc_eff/dp_N) eps_N n   (through p_N),
 //            dt_T/d(dg_T) = (mu p_N + c) / |t_T^tr| eps_T (I - n n^T)
@@ -130,6 +132,12 @@ inline Status update(const InterfacePointInput& in, double mu, double cohesion, 
     return reject(old_state, new_state, out);
 
   const double g_N = in.normal_gap, eps_N = in.normal_penalty, eps_T = in.tangential_penalty;
+  // A prescribed pressure (an embedded scheme, InterfaceLaw.h) replaces the
+  // penalty's eps_N <-g_N>: the point is closed and p_N does not depend on
+  // its motion.
+  const bool prescribed = in.pressure_prescribed;
+  if (prescribed && !(std::isfinite(in.prescribed_pressure) && in.prescribed_pressure >= 0.0))
+    return reject(old_state, new_state, out);
   const Vec2 dg = n == 1 ? Vec2(in.slip_increment[0], 0.0) : in.slip_increment;
   if (!std::isfinite(g_N) || !dg.allFinite() || !(eps_N >= 0.0) || !(eps_T >= 0.0) || !std::isfinite(eps_N) ||
       !std::isfinite(eps_T) || !(mu >= 0.0) || !(cohesion >= 0.0) || !std::isfinite(mu) ||
@@ -147,7 +155,7 @@ inline Status update(const InterfacePointInput& in, double mu, double cohesion, 
   out = InterfaceResponse{};
 
   // Open gap: no tension, no cohesion, the tangential spring is released.
-  if (!(g_N <= 0.0)) {
+  if (!prescribed && !(g_N <= 0.0)) {
     new_state[at(kTraction)] = 0.0;
     new_state[at(kTraction + 1)] = 0.0;
     out.status = ContactStatus::open;
@@ -155,7 +163,8 @@ inline Status update(const InterfacePointInput& in, double mu, double cohesion, 
   }
 
   // Contact.
-  const double p_N = -eps_N * g_N;
+  const double p_N = prescribed ? in.prescribed_pressure : -eps_N * g_N;
+  const double dp_dg = prescribed ? 0.0 : -eps_N;
   const Vec2 t_trial = t_old + eps_T * dg;
   // Slip limit mu p_N + c_eff and its slope d(limit)/d(p_N).
   const double p_c = onset * cohesion;
@@ -168,7 +177,7 @@ inline Status update(const InterfacePointInput& in, double mu, double cohesion, 
     return reject(old_state, new_state, out);
 
   out.normal_pressure = p_N;
-  out.dpN_dgN = -eps_N;
+  out.dpN_dgN = dp_dg;
   const double f = norm - limit;  // thesis eq. 8
   if (in.force_stick || f <= 0.0) {
     // Stick (eqs. 9, 11).
@@ -184,7 +193,7 @@ inline Status update(const InterfacePointInput& in, double mu, double cohesion, 
   const Vec2 dir = t_trial / norm;
   const double ratio = limit / norm;  // in [0, 1)
   out.tangential_traction = limit * dir;
-  out.dtT_dgN = -dlimit_dp * eps_N * dir;
+  out.dtT_dgN = dlimit_dp * dp_dg * dir;
   if (n == 2) out.dtT_dgT = ratio * eps_T * (Mat2::Identity() - dir * dir.transpose());
   out.status = ContactStatus::slip;
   // With eps_T = 0 there is no elastic spring to measure the slip by: the

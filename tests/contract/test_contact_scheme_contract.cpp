@@ -534,12 +534,15 @@ TEST(LineElementPressure, IsTheSoilStressAveragedAroundThePerimeter) {
       sc.slave_stress = {sigma};
       soil->pair(sc.surfaces(), 0, pairing);
       ASSERT_TRUE(soil->kinematics(sc.surfaces(), 0, pairing, k));
-      EXPECT_NEAR(-k.gap * sc.normal_penalty, mean, 1e-9 * std::abs(mean)) << "dim " << dim;
+      // The scheme prescribes the pressure and reports no gap (ContactScheme.h).
+      EXPECT_TRUE(k.pressure_prescribed);
+      EXPECT_EQ(k.gap, 0.0);
+      EXPECT_NEAR(k.prescribed_pressure, mean, 1e-9 * std::abs(mean)) << "dim " << dim;
       sc.slave_stress = {-sigma};
       ASSERT_TRUE(soil->kinematics(sc.surfaces(), 0, pairing, k));
-      EXPECT_EQ(k.gap, 0.0) << "no pressure in tension";
+      EXPECT_EQ(k.prescribed_pressure, 0.0) << "no pressure in tension";
       ASSERT_TRUE(constant->kinematics(sc.surfaces(), 0, pairing, k));
-      EXPECT_NEAR(-k.gap * sc.normal_penalty, 2.5e4, 1e-9 * 2.5e4) << "pressure: constant ignores the soil";
+      EXPECT_NEAR(k.prescribed_pressure, 2.5e4, 1e-9 * 2.5e4) << "pressure: constant ignores the soil";
     }
   }
   // confining_pressure given with pressure: soil is an input error, not ignored.

@@ -422,6 +422,42 @@ TEST_P(InterfaceLawContract, OpenGapCarriesNoTraction) {
           }
 }
 
+// The scheme-law contract (rhizo/sdk/InterfaceLaw.h): when an embedded scheme
+// prescribes the contact pressure, the law reports that pressure, closed,
+// with no dependence on the gap (the gap passed is 0, and a nonsense one must
+// not matter). For a law whose normal response is the penalty's (every
+// built-in one: the gap -p/eps_N gives it p), the tangential response must
+// also be the one at that gap; a law with another normal response is held
+// to the first part only.
+TEST_P(InterfaceLawContract, PrescribedPressureIsTheLawsPressure) {
+  for (int n : {1, 2})
+    for (double p : {0.0, 1.0e2, 1.0e4, 3.0e5})
+      for (double slip : {0.0, 1.0e-7, 1.0e-3})
+        for (double gap : {0.0, 1.0e-3, -1.0e-3}) {
+          SCOPED_TRACE("n = " + std::to_string(n) + ", p = " + std::to_string(p) + ", |dg_T| = " +
+                       std::to_string(slip) + ", g_N = " + std::to_string(gap));
+          InterfacePointInput in = input({gap, Vec2(0.6, -0.8) * slip, false}, n);
+          in.pressure_prescribed = true;
+          in.prescribed_pressure = p;
+          std::vector<double> old_state = start_state(), next(old_state.size(), 0.0);
+          InterfaceResponse out;
+          ASSERT_EQ(law_->update(in, ConstStateView(old_state), StateView(next), out), Status::ok);
+          EXPECT_NE(out.status, ContactStatus::open);
+          EXPECT_EQ(out.normal_pressure, p);
+          EXPECT_EQ(out.dpN_dgN, 0.0);
+          EXPECT_EQ(out.dtT_dgN.norm(), 0.0);
+          // The same point driven by a penalty gap that carries p.
+          InterfacePointInput by_gap = input({-p / kNormalPenalty, in.slip_increment, false}, n);
+          std::vector<double> next_gap(old_state.size(), 0.0);
+          InterfaceResponse ref;
+          ASSERT_EQ(law_->update(by_gap, ConstStateView(old_state), StateView(next_gap), ref), Status::ok);
+          if (!(std::abs(ref.normal_pressure - p) <= 1.0e-12 * std::max(1.0, p))) continue;
+          const double scale = std::max(1.0, ref.tangential_traction.norm());
+          EXPECT_LE((out.tangential_traction - ref.tangential_traction).norm(), 1.0e-12 * scale);
+          EXPECT_LE((out.dtT_dgT - ref.dtT_dgT).norm(), 1.0e-12 * std::max(1.0, ref.dtT_dgT.norm()));
+        }
+}
+
 TEST_P(InterfaceLawContract, ExtremeInputsGiveFiniteOutputs) {
   const double inf = std::numeric_limits<double>::infinity(), nan = std::numeric_limits<double>::quiet_NaN();
   const double big = 1.0e300, tiny = 1.0e-300;

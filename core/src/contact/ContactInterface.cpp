@@ -476,6 +476,8 @@ Status ContactInterface::evaluate(std::span<const double> u, std::span<const dou
     current_nodes_[pp].clear();
     current_master_[pp].clear();
     kin_.n_tied = 0;
+    kin_.pressure_prescribed = false;
+    kin_.prescribed_pressure = 0.0;
     // The law's input: the point's kinematics, or, for an unpaired point, an
     // open gap (the law then leaves the state of an open point).
     InterfacePointInput pin;
@@ -507,6 +509,8 @@ Status ContactInterface::evaluate(std::span<const double> u, std::span<const dou
       continue;
     }
     pin.normal_gap = kin_.gap;
+    pin.pressure_prescribed = kin_.pressure_prescribed;
+    pin.prescribed_pressure = kin_.prescribed_pressure;
     pin.slip_increment = kin_.slip_increment;
     pin.n_tangential = kin_.n_tangential;
     InterfaceResponse r;

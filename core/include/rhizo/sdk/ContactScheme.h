@@ -145,6 +145,14 @@ struct ContactKinematics {
   std::array<Vec3, 2> tangent{Vec3::Zero(), Vec3::Zero()};  ///< unit tangents of the local frame
   Vec2 xi = Vec2::Zero();              ///< facet coordinates of the projection
   double area = 0.0;                   ///< area the point carries [m2]
+  /// A scheme with no normal gap (an embedded root: the soil sets the
+  /// pressure) prescribes the contact pressure p_N >= 0 here, sets gap = 0
+  /// and leaves the g_N row of the Jacobian zero; the host hands the
+  /// pressure to the law (InterfaceLaw.h, "The normal response belongs to
+  /// one side only"). The host sets pressure_prescribed = false before each
+  /// kinematics() call.
+  bool pressure_prescribed = false;
+  double prescribed_pressure = 0.0;
   /// Rows g_N, dg_T1, dg_T2; the leading n_nodes * dim columns are used.
   Eigen::Matrix<double, 3, kMaxContactDofs> jacobian = Eigen::Matrix<double, 3, kMaxContactDofs>::Zero();
   /// d^2 q_k / du^2, k = 0 (g_N), 1, 2 (dg_T); leading blocks used.

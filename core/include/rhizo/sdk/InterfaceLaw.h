@@ -24,6 +24,17 @@
 // of slip_increment, tangential_traction, dtT_dgN and dtT_dgT are meaningful;
 // a law sets the others to zero.
 // A law never knows which scheme calls it (design §2).
+//
+// The normal response belongs to one side only (issue 15). A surface scheme
+// (nts, ntn) measures a gap and the law turns it into a pressure with its own
+// normal response. An embedded scheme (line_element) has no gap: the soil
+// around the root sets the pressure, and the scheme prescribes it. Then
+// `pressure_prescribed` is true, `prescribed_pressure` >= 0 is the contact
+// pressure, and `normal_gap` is 0 and means nothing. A law must then report
+// normal_pressure = prescribed_pressure with dpN_dgN = 0 and dtT_dgN = 0 (the
+// pressure does not depend on the point's motion), treat the point as
+// closed, and use that pressure in its slip limit. The interface-law
+// contract suite checks this for every registered law.
 #pragma once
 
 #include <span>
@@ -45,6 +56,8 @@ struct InterfacePointInput {
   double normal_penalty = 0.0;         ///< eps_N [Pa/m]
   double tangential_penalty = 0.0;     ///< eps_T [Pa/m]
   double area = 0.0;                   ///< tributary area the point carries [m2]
+  bool pressure_prescribed = false;    ///< the scheme sets the contact pressure (above)
+  double prescribed_pressure = 0.0;    ///< p_N >= 0 when pressure_prescribed [Pa]
   bool force_stick = false;            ///< first phase of the two-phase Newton (design §4)
   double time = 0.0;
   double dt = 0.0;
