@@ -65,12 +65,14 @@ TEST(StabilityKinked, StabilisedCompletesWithoutCutBacksWhereClassicFails) {
 }
 
 // The host's ping-pong guard (on by default) gets the classic scheme through
-// the same scene, but not for free: it needs cut-backs where the stabilised
-// scheme needs none (measured: 3).
-TEST(StabilityKinked, HostGuardRescuesTheClassicSchemeAtTheCostOfCutBacks) {
+// the same scene. Measured: 24 increments, 218 Newton iterations and no
+// cut-back, against 190 iterations for the stabilised scheme. Before Newton's
+// 2-cycle backtrack was recognised at both iterates of a cycle
+// (core/src/solver/Solver.cpp), the classic scheme needed 3 cut-backs here
+// (27 increments, 297 iterations); the count is not asserted.
+TEST(StabilityKinked, HostGuardRescuesTheClassicScheme) {
   const CaseResult classic = kinked("nts", /*guard=*/true);
   ASSERT_EQ(classic.report.status, RunStatus::completed) << classic.report.message;
-  EXPECT_GE(classic.report.cutbacks, 1);
   const CaseResult stabilised = kinked("nts_stabilised", /*guard=*/true);
   ASSERT_EQ(stabilised.report.status, RunStatus::completed) << stabilised.report.message;
   EXPECT_EQ(stabilised.report.cutbacks, 0);

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <iomanip>
+#include <limits>
 #include <sstream>
 
 namespace rhizo {
@@ -78,6 +79,8 @@ bool Solver::newton(int step, double time, double dt, std::vector<double>& resid
   const double r0 = force_scale_;
   std::vector<double> du, u_prev;
   double eta = 0.0;  // forcing term of the last linear solve (0: the fixed tolerance)
+  constexpr int kCycleTrials = 11;  // backtracking trials once a 2-cycle was seen: alpha = 1 ... 1/1024
+  bool cycled = false;              // a 2-cycle was seen in this solve (see the safeguarded step)
   for (int it = 1; it <= max_iterations; ++it) {
     if (!std::isfinite(r)) {
       why = "non-finite residual";
@@ -105,26 +108,48 @@ bool Solver::newton(int step, double time, double dt, std::vector<double>& resid
     // iterations per increment). Divergence is left to the time-step cut-back.
     //
     // The one exception is a 2-cycle: the residual returns to where it was
-    // two iterations ago without progress. That is a semismooth Newton
-    // cycling between two branches of a piecewise law (a ring of contact
-    // points that a full step opens and the next closes again, the 3-D
-    // pull-out at 68k DOFs: 1.831e-3 / 1.875e-3 for ever). There, and only
-    // there, the step is backtracked (1, 1/2, 1/4) until the residual drops,
-    // which lands between the two branches; a run that converges never
-    // takes this path.
+    // two iterations ago (within 5 %), so Newton has made no progress over
+    // two iterations. That is a semismooth Newton cycling between two
+    // branches of a piecewise law (a ring of contact points that a full step
+    // opens and the next closes again, the 3-D pull-out at 68k DOFs:
+    // 1.831e-3 / 1.875e-3 for ever; the slave node next to the hole mouth
+    // of a meshed root, 1.22 / 0.12, whose own cohesion lifts the soil
+    // corner off it, so that it is deep in contact on one branch and open
+    // on the other, and the equilibrium is on the narrow cohesion-onset ramp
+    // in between). The cycle is recognised at either of its two iterates,
+    // the high or the low one; from then on, for the rest of this solve,
+    // each step is backtracked (1, 1/2, ..., 1/1024) to the first that
+    // lowers the residual, else the trial with the least residual: a
+    // monotone search, which lands between the two branches. Only the
+    // globalisation changes: the equations and the convergence test are
+    // the same, and a run that converges without cycling never takes this
+    // path.
     const std::size_t nr = residuals.size();
-    const bool cycling = ns.line_search && nr >= 3 && std::abs(r - residuals[nr - 3]) <= 0.05 * r &&
-                         r >= 0.5 * residuals[nr - 2];
+    if (ns.line_search && nr >= 3 && std::abs(r - residuals[nr - 3]) <= 0.05 * r) cycled = true;
     double alpha = 1.0, best_alpha = 1.0;
-    const int n_trials = ns.line_search ? 6 : 1;
+    double least = std::numeric_limits<double>::infinity(), least_alpha = 1.0;
+    const int n_trials = !ns.line_search ? 1 : cycled ? kCycleTrials : 6;
     for (int trial = 0; trial < n_trials; ++trial) {
       for (std::size_t g = 0; g < u.size(); ++g) u[g] = u_prev[g] + alpha * du[g];
       st = problem_.assemble(step, time, dt);
       best_alpha = alpha;
       const bool finite = st == Status::ok && std::isfinite(problem_.residual_norm());
-      if (finite && cycling && trial < 2 && problem_.residual_norm() >= r) {
-        alpha *= 0.5;
-        continue;
+      if (finite && cycled && problem_.residual_norm() >= r) {
+        if (problem_.residual_norm() < least) {
+          least = problem_.residual_norm();
+          least_alpha = alpha;
+        }
+        if (trial < n_trials - 1) {
+          alpha *= 0.5;
+          continue;
+        }
+        if (least_alpha != alpha) {  // no trial lowered the residual: the least of them
+          alpha = least_alpha;
+          for (std::size_t g = 0; g < u.size(); ++g) u[g] = u_prev[g] + alpha * du[g];
+          st = problem_.assemble(step, time, dt);
+          best_alpha = alpha;
+        }
+        break;
       }
       if (finite || st == Status::not_converged) break;
       alpha *= 0.5;
