@@ -41,9 +41,20 @@ confinement (pressure: constant), N = 2 pi r L p0 and P = 2 pi r L (c(s) + mu p0
    int c dy = c' L + F(s_top) / gamma_w, F(S) = S/b - (a/b^2) ln(1 + b S/a);
    measured 8.4e-7 (the nodal quadrature of c along the root), asserted 1e-5.
 
+4. meshed.yaml, the thesis's MCV-NTS pairing (a solid root in a hole,
+   nts_stabilised, s = 50 kPa, the regularised law cohesion_onset 0.1):
+   - after the confining step the shaft pressure (10 mm below the surface to
+     20 mm above the tip) is p0 times Lame's closure factor
+     1/(1 + 2G/(R eps_N) + 2G/E_r) = 0.984848 (measured 2.8e-4 of it,
+     asserted 2e-3);
+   - it completes with 0 cut-backs: a REGRESSION bound on Newton's 2-cycle
+     backtrack (core/src/solver/Solver.cpp; before it, 871 increments and 678
+     cut-backs); the end force against the line element's is reported
+     (-1.7 %: the soil corner at the mouth lifts off the top two nodes).
+
 usage: check_pullout_suction.py RHIZO CASE_DIR STUDY_FILE WORK
 """
-import csv, math, os, shutil, subprocess, sys
+import csv, json, math, os, shutil, subprocess, sys
 
 rhizo, case_dir, study_file, work = sys.argv[1:5]
 shutil.rmtree(work, ignore_errors=True)
@@ -150,7 +161,7 @@ report(ok_wet_slip and worst_wet < 1e-8,
 report(ok_repull_slip and worst_repull < 5e-9,
        f"repull while drying: every point slips, P = c(s(t)) A + mu N to {worst_repull:.1e} (5e-9)")
 
-import h5py  # noqa: E402  (only the slip comparison needs it)
+import h5py  # noqa: E402  (the slip comparison and the meshed root's pressure)
 
 
 def last_slip(out):
@@ -174,4 +185,20 @@ err = abs(end["pull_force"] / (2 * math.pi * r * int_c + mu * end["normal_force"
 report(end["n_slip"] == 101 and err < 1e-5,
        f"water table: P = {end['pull_force']:.6f} N against 2 pi r int c dy + mu N, {err:.1e} (1e-5)")
 
+# 4. the meshed root, MCV-NTS
+out = run("meshed.yaml", "meshed")
+summary = json.load(open(os.path.join(out, "summary.json")))
+report(summary["cutbacks"] == 0, f"meshed: {summary['cutbacks']} cut-backs (0; regression bound)")
+G, E_r, eps_N = 1.0e7 / 2.6, 1.0e9, 1.0e12
+lame = 1 / (1 + 2 * G / (r * eps_N) + 2 * G / E_r)
+with h5py.File(os.path.join(out, "fields.h5"), "r") as f:
+    z = f["interfaces/root_soil/coordinates"][:, 1]
+    frame = sorted(f["frames"].keys(), key=int)[1]
+    p = f[f"frames/{frame}/interfaces/root_soil/normal_traction"][:, 0]
+shaft = [p[i] / (p0 * lame) - 1 for i in range(len(z)) if -0.08 <= z[i] <= -0.01]
+worst = max(abs(x) for x in shaft)
+report(len(shaft) > 20 and worst < 2e-3, f"meshed: shaft pressure after confining against p0 x Lame {lame:.6f}, "
+       f"worst {worst:.1e} (2e-3)")
+end_m, end_le = rows_of(out)[-1]["pull_force"], at[2.0]["pull_force"]
+print(f"     meshed: end force {end_m:.6f} N against the line element's {end_le:.6f} N ({end_m / end_le - 1:+.2%})")
 sys.exit(1 if failed else 0)
