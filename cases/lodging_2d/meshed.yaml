@@ -8,7 +8,7 @@
 # here (line_element.yaml runs with and without them). The interface has no
 # cohesion: with c = 1 kPa, after 68 s the push had reached only 3.5 mm,
 # with 17 cut-backs (slip-phase failures) and dt at 3e-4 of the step. Even
-# so this run is slow: 224 s, 216 increments and 30 cut-backs for the 15 mm,
+# so this run is slow: 158 s, 171 increments and 13 cut-backs for the 15 mm,
 # against 15 s for the line-element tap root (README.md).
 #
 #   rhizo run cases/lodging_2d/meshed.yaml

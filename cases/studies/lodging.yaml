@@ -4,10 +4,10 @@
 #   line_tap     the same stem and tap root as embedded beams (line_element)
 #   line_system  the tap root with its four laterals, embedded beams
 # All are pushed 15 mm at the stem's top; the meshed variant takes about
-# 224 s here, the line-element variants 15-17 s each.
+# 158 s here, the line-element variants 15-17 s each.
 # What the charts show, with the numbers: ../lodging_2d/README.md.
 #
-#   rhizo study cases/studies/lodging.yaml        (about 4.5 min, the sum of its runs)
+#   rhizo study cases/studies/lodging.yaml        (about 3.5 min, the sum of its runs)
 study:
   variations:
     - name: root
