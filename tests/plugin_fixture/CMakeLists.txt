@@ -7,6 +7,7 @@
 #   lib_bad/      librhizo_plugin_fixture_bad_abi.so   exports a foreign ABI string
 #                 librhizo_plugin_fixture_no_entry.so  exports no entry points
 #   lib_faults/   librhizo_plugin_fixture_faults.so    a material whose update throws
+#   lib_normal/   librhizo_plugin_fixture_quadratic_normal.so  a law with a nonlinear normal response
 #   lib_example/  the out-of-tree example (tests/plugin_sdk/example_plugin), built
 #                 here too so that its tangent is unit-tested
 set(fixture_dir ${CMAKE_CURRENT_BINARY_DIR}/lib)
@@ -66,4 +67,19 @@ if(TARGET rhizo)
     cli.describe_prints_parameter_table cli.describe_unknown_name_suggests cli.describe_markdown
     cli.describe_help cli.plugins_help cli.run_unknown_option_suggests cli.run_misspelt_option_suggests
     PROPERTIES LABELS unit)
+endif()
+
+# The scheme-law contract with a law whose normal response is not linear
+# (rhizo/sdk/InterfaceLaw.h; issue 15 item 4): an embedded root pulled through
+# lib_normal/librhizo_plugin_fixture_quadratic_normal.so must slip at mu p0,
+# the pressure line_element prescribes.
+set(fixture_normal_dir ${CMAKE_CURRENT_BINARY_DIR}/lib_normal)
+rhizo_add_plugin(fixture_quadratic_normal SOURCES FixtureQuadraticNormal.cpp OUTPUT_DIRECTORY ${fixture_normal_dir})
+find_package(Python3 COMPONENTS Interpreter)
+if(TARGET rhizo AND Python3_FOUND)
+  add_test(NAME contract.prescribed_pressure_nonlinear_law
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_prescribed_pressure.py $<TARGET_FILE:rhizo>
+                   ${PROJECT_SOURCE_DIR}/cases/studies/pullout_schemes/embedded_root.yaml ${fixture_normal_dir}
+                   ${CMAKE_CURRENT_BINARY_DIR}/prescribed_pressure)
+  set_tests_properties(contract.prescribed_pressure_nonlinear_law PROPERTIES LABELS contract TIMEOUT 120)
 endif()
