@@ -26,6 +26,27 @@ static_assert(std::is_pointer_v<MPI_Comm>, "Communicator::raw() stores MPI_Comm 
 
 MPI_Comm world() { return MPI_COMM_WORLD; }
 
+/// True when a launcher (mpirun, srun) started this process: Open MPI's
+/// and PMI's rank variables are in the environment.
+bool launched_by_mpirun() {
+  for (const char* v : {"OMPI_COMM_WORLD_SIZE", "PMIX_RANK", "PMI_RANK", "PMI_SIZE"})
+    if (std::getenv(v) != nullptr) return true;
+  return false;
+}
+
+/// A singleton (rhizo run without mpirun, most users' runs, and every test
+/// process) has one rank and nobody to talk to. Open MPI would still probe
+/// its network transports and start a helper daemon: 0.37 s of a bare
+/// MPI_Init on this machine, against 0.04 s with shared memory and self
+/// only (docs/performance.md, "Start-up"). These are defaults: a user's own
+/// OMPI_MCA_* settings win (setenv does not overwrite).
+void singleton_transport_defaults() {
+  if (launched_by_mpirun()) return;
+  setenv("OMPI_MCA_ess_singleton_isolated", "1", 0);
+  setenv("OMPI_MCA_pml", "ob1", 0);
+  setenv("OMPI_MCA_btl", "self,vader", 0);
+}
+
 void check(int err, const char* what) {
   if (err == MPI_SUCCESS) return;
   char text[MPI_MAX_ERROR_STRING];
@@ -121,6 +142,7 @@ MpiSession::MpiSession(int& argc, char**& argv) {
   int initialised = 0;
   MPI_Initialized(&initialised);
   if (!initialised) {
+    singleton_transport_defaults();
     int provided = 0;
     check(MPI_Init_thread(&argc, &argv, MPI_THREAD_SINGLE, &provided), "MPI_Init_thread");
     g_initialised_mpi = true;
