@@ -2,6 +2,7 @@
 // a closed-form expectation in the rank count.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <string>
 #include <vector>
 
@@ -20,6 +21,19 @@ TEST(Communicator, RankAndSize) {
   EXPECT_EQ(comm.is_root(), comm.rank() == 0);
   EXPECT_NE(comm.raw(), nullptr);
   EXPECT_EQ(comm.sum(1LL), comm.size());
+}
+
+// Requirement: a process that no launcher started (a serial run, and this
+// test binary under ctest) starts MPI with the singleton transports, which
+// cut MPI_Init from 0.37 s to 0.04 s here (docs/performance.md §16), unless
+// the user chose others; a process under mpirun keeps mpirun's.
+TEST(Communicator, SingletonStartsWithoutNetworkTransports) {
+  const bool launched = std::getenv("OMPI_COMM_WORLD_SIZE") || std::getenv("PMIX_RANK") || std::getenv("PMI_RANK") ||
+                        std::getenv("PMI_SIZE");
+  if (launched) GTEST_SKIP() << "started by a launcher";
+  for (const char* v : {"OMPI_MCA_ess_singleton_isolated", "OMPI_MCA_pml", "OMPI_MCA_btl"})
+    EXPECT_NE(std::getenv(v), nullptr) << v << " is not set";
+  EXPECT_EQ(Communicator().size(), 1);
 }
 
 // Requirement: reductions combine one value per rank.
