@@ -31,24 +31,22 @@ namespace {
 class MohrCoulomb final : public rhizo::InterfaceLaw {
 public:
   static rhizo::ParameterSchema schema() {
-    return rhizo::ParameterSchema(
-               "Mohr-Coulomb friction with cohesion, penalty-regularised (thesis eqs. 8-12): stick while "
-               "|t_T| <= mu p_N + c, slip on that limit otherwise; no tension, cohesion only in contact")
+    rhizo::ParameterSchema schema(
+        "Mohr-Coulomb friction with cohesion, penalty-regularised (thesis eqs. 8-12): stick while "
+        "|t_T| <= mu p_N + c, slip on that limit otherwise; no tension, cohesion only in contact");
+    schema
         .required("friction_coefficient", "interface friction coefficient mu = tan(delta)",
                   rhizo::Range::at_least(0.0), "-")
         .optional("cohesion", 0.0, "interface cohesion c, a shear stress that acts only while in contact",
-                  rhizo::Range::at_least(0.0), "Pa")
-        .optional("cohesion_onset", 0.1,
-                  "the cohesion is mobilised linearly with the contact pressure up to p_N = cohesion_onset x "
-                  "cohesion, in full above it, so the slip limit is continuous when a point opens; 0 gives the "
-                  "discontinuous law",
-                  rhizo::Range::closed(0.0, 1.0), "-");
+                  rhizo::Range::at_least(0.0), "Pa");
+    return rhizo::mohr_coulomb::cohesion_regularisation(schema);
   }
 
   explicit MohrCoulomb(const rhizo::Parameters& p)
       : friction_coefficient_(p.real("friction_coefficient")),
         cohesion_(p.real("cohesion")),
-        onset_(p.real("cohesion_onset")) {}
+        onset_(p.real("cohesion_onset")),
+        release_(p.real("cohesion_release")) {}
 
   std::vector<rhizo::StateVariable> state_variables() const override {
     return rhizo::mohr_coulomb::state_variables();
@@ -56,13 +54,15 @@ public:
 
   rhizo::Status update(const rhizo::InterfacePointInput& in, rhizo::ConstStateView old_state,
                        rhizo::StateView new_state, rhizo::InterfaceResponse& out) const override {
-    return rhizo::mohr_coulomb::update(in, friction_coefficient_, cohesion_, onset_, old_state, new_state, out);
+    return rhizo::mohr_coulomb::update(in, friction_coefficient_, cohesion_, onset_, release_, old_state, new_state,
+                                       out);
   }
 
 private:
   double friction_coefficient_ = 0.0;  ///< mu [-]
   double cohesion_ = 0.0;              ///< c [Pa]
   double onset_ = 0.1;                 ///< cohesion onset ratio p_c / c [-]
+  double release_ = 0.0;               ///< cohesion release k: g_c = k c / eps_N [-]
 };
 
 void register_mohr_coulomb(rhizo::Registrar& registrar) {

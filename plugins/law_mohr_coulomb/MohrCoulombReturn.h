@@ -50,6 +50,15 @@
 // mobilised linearly with the contact pressure up to p_c = onset * c, and in
 // full above it: the limit mu p_N + c_eff is then continuous in g_N. onset = 0
 // is the discontinuous law of the thesis.
+// Below p_c the ramp acts as Coulomb friction with mu + 1/onset (10.45 at the
+// default), which Newton cannot follow where c is much larger than the
+// pressure along a whole interface (docs/theory/contact.md, "Where the onset
+// fails"). The alternative, `release` = k > 0 (opt-in, with onset 0): every
+// closed point carries the full cohesion, and an opening point keeps an
+// adhesive cohesion c (1 - g_N / g_c) over a short gap g_c = k c / eps_N,
+// with no normal traction; beyond g_c it is open. The limit is continuous in
+// g_N, and its slope c / g_c = eps_N / k couples the tangential traction to
+// the gap as a friction coefficient 1/k would in contact.
 //
 // force_stick (the host's first Newton phase, design §4): a point in contact
 // returns the stick response whatever f is; an open point stays open.
@@ -75,6 +84,7 @@
 #include <vector>
 
 #include "rhizo/sdk/InterfaceLaw.h"
+#include "rhizo/sdk/Parameters.h"
 #include "rhizo/sdk/State.h"
 #include "rhizo/sdk/Status.h"
 #include "rhizo/sdk/Tensor.h"
@@ -120,10 +130,28 @@ inline Status reject(ConstStateView old_state, StateView new_state, InterfaceRes
 
 }  // namespace detail
 
+/// The two keys that regularise the cohesion at opening, shared by both laws:
+/// cohesion_onset (the pressure ramp) and cohesion_release (the adhesive gap).
+inline ParameterSchema& cohesion_regularisation(ParameterSchema& schema) {
+  return schema
+      .optional("cohesion_onset", 0.1,
+                "the cohesion is mobilised linearly with the contact pressure up to p_N = cohesion_onset x "
+                "cohesion, in full above it, so the slip limit is continuous when a point opens; 0 gives the "
+                "discontinuous law. Below it the limit acts as friction mu + 1/cohesion_onset: where the cohesion "
+                "is much larger than the pressure, use cohesion_onset 0 with cohesion_release",
+                Range::closed(0.0, 1.0), "-")
+      .optional("cohesion_release", 0.0,
+                "k: an opening point keeps the cohesion c (1 - g_N / g_c) over the gap g_c = k c / eps_N, with no "
+                "normal traction, so the slip limit is continuous at opening while every closed point carries "
+                "the full cohesion (use it with cohesion_onset 0); 0: none",
+                Range::at_least(0.0), "-");
+}
+
 /// The return mapping above with friction coefficient `mu`, the cohesion
-/// `cohesion` in force at this update (both >= 0), and the cohesion onset
-/// ratio `onset` >= 0 (p_c = onset * cohesion).
-inline Status update(const InterfacePointInput& in, double mu, double cohesion, double onset,
+/// `cohesion` in force at this update (both >= 0), the cohesion onset ratio
+/// `onset` >= 0 (p_c = onset * cohesion) and the cohesion release `release`
+/// >= 0 (g_c = release * cohesion / eps_N; 0: none).
+inline Status update(const InterfacePointInput& in, double mu, double cohesion, double onset, double release,
                      ConstStateView old_state, StateView new_state, InterfaceResponse& out) {
   using detail::reject;
   const int n = in.n_tangential;
@@ -141,7 +169,8 @@ inline Status update(const InterfacePointInput& in, double mu, double cohesion, 
   const Vec2 dg = n == 1 ? Vec2(in.slip_increment[0], 0.0) : in.slip_increment;
   if (!std::isfinite(g_N) || !dg.allFinite() || !(eps_N >= 0.0) || !(eps_T >= 0.0) || !std::isfinite(eps_N) ||
       !std::isfinite(eps_T) || !(mu >= 0.0) || !(cohesion >= 0.0) || !std::isfinite(mu) ||
-      !std::isfinite(cohesion) || !(onset >= 0.0) || !std::isfinite(onset) ||
+      !std::isfinite(cohesion) || !(onset >= 0.0) || !std::isfinite(onset) || !(release >= 0.0) ||
+      !std::isfinite(release) ||
       !detail::all_finite(old_state, kStateSize))
     return reject(old_state, new_state, out);
 
@@ -155,7 +184,10 @@ inline Status update(const InterfacePointInput& in, double mu, double cohesion, 
   out = InterfaceResponse{};
 
   // Open gap: no tension, no cohesion, the tangential spring is released.
-  if (!prescribed && !(g_N <= 0.0)) {
+  // The adhesive zone of an opening point (release > 0): 0 < g_N < g_c.
+  const double g_c = release > 0.0 && eps_N > 0.0 ? release * cohesion / eps_N : 0.0;
+  const bool adhesive = !prescribed && g_N > 0.0 && g_N < g_c;
+  if (!prescribed && !(g_N <= 0.0) && !adhesive) {
     new_state[at(kTraction)] = 0.0;
     new_state[at(kTraction + 1)] = 0.0;
     out.status = ContactStatus::open;
@@ -163,14 +195,16 @@ inline Status update(const InterfacePointInput& in, double mu, double cohesion, 
   }
 
   // Contact.
-  const double p_N = prescribed ? in.prescribed_pressure : -eps_N * g_N;
-  const double dp_dg = prescribed ? 0.0 : -eps_N;
+  const double p_N = prescribed ? in.prescribed_pressure : adhesive ? 0.0 : -eps_N * g_N;
+  const double dp_dg = prescribed || adhesive ? 0.0 : -eps_N;
   const Vec2 t_trial = t_old + eps_T * dg;
-  // Slip limit mu p_N + c_eff and its slope d(limit)/d(p_N).
+  // Slip limit mu p_N + c_eff and its slope d(limit)/d(g_N); in the adhesive
+  // zone c (1 - g_N / g_c).
   const double p_c = onset * cohesion;
-  const bool ramp = p_N < p_c;
-  const double limit = mu * p_N + (ramp ? cohesion * p_N / p_c : cohesion);
-  const double dlimit_dp = mu + (ramp ? cohesion / p_c : 0.0);
+  const bool ramp = !adhesive && p_N < p_c;
+  const double limit = adhesive ? cohesion * (1.0 - g_N / g_c)
+                                : mu * p_N + (ramp ? cohesion * p_N / p_c : cohesion);
+  const double dlimit_dg = adhesive ? -cohesion / g_c : (mu + (ramp ? cohesion / p_c : 0.0)) * dp_dg;
   const double norm = n == 1 ? std::abs(t_trial[0]) : std::hypot(t_trial[0], t_trial[1]);
   if (!std::isfinite(p_N) || !t_trial.allFinite() || !std::isfinite(limit) || !std::isfinite(norm) ||
       !std::isfinite(mu * eps_N))
@@ -193,7 +227,7 @@ inline Status update(const InterfacePointInput& in, double mu, double cohesion, 
   const Vec2 dir = t_trial / norm;
   const double ratio = limit / norm;  // in [0, 1)
   out.tangential_traction = limit * dir;
-  out.dtT_dgN = dlimit_dp * dp_dg * dir;
+  out.dtT_dgN = dlimit_dg * dir;
   if (n == 2) out.dtT_dgT = ratio * eps_T * (Mat2::Identity() - dir * dir.transpose());
   out.status = ContactStatus::slip;
   // With eps_T = 0 there is no elastic spring to measure the slip by: the

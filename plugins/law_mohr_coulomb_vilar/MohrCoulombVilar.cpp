@@ -55,18 +55,14 @@ constexpr const char* kPairs = "give either (friction_angle_effective, cohesion_
 class MohrCoulombVilar final : public rhizo::InterfaceLaw {
 public:
   static rhizo::ParameterSchema schema() {
-    return rhizo::ParameterSchema(
-               "Mohr-Coulomb friction with a suction-dependent cohesion c(s) = c' + s / (a + b s) "
-               "(Vilar 2006; thesis ch. 5): stick while |t_T| <= mu p_N + c(s); give either "
-               "(friction_angle_effective, cohesion_dry) or (a, b)")
+    rhizo::ParameterSchema schema(
+        "Mohr-Coulomb friction with a suction-dependent cohesion c(s) = c' + s / (a + b s) "
+        "(Vilar 2006; thesis ch. 5): stick while |t_T| <= mu p_N + c(s); give either "
+        "(friction_angle_effective, cohesion_dry) or (a, b)");
+    schema
         .required("friction_coefficient", "interface friction coefficient mu = tan(delta)",
                   rhizo::Range::at_least(0.0), "-")
         .optional("cohesion_saturated", 0.0, "saturated cohesion c' = c(s = 0)", rhizo::Range::at_least(0.0), "Pa")
-        .optional("cohesion_onset", 0.1,
-                  "the cohesion is mobilised linearly with the contact pressure up to p_N = cohesion_onset x "
-                  "cohesion, in full above it, so the slip limit is continuous when a point opens; 0 gives the "
-                  "discontinuous law",
-                  rhizo::Range::closed(0.0, 1.0), "-")
         .optional("friction_angle_effective", 0.0,
                   "effective friction angle phi' in (0, 90), sets a = 1/tan(phi'), so dc/ds(0) = tan(phi'); "
                   "give it with cohesion_dry (the default 0 means not given)",
@@ -83,12 +79,14 @@ public:
                   "Vilar's b = 1/(c_dry - c'), 0 for no upper bound; give it with a "
                   "(its default is used only as 'not given')",
                   rhizo::Range::at_least(0.0), "1/Pa");
+    return rhizo::mohr_coulomb::cohesion_regularisation(schema);
   }
 
   explicit MohrCoulombVilar(const rhizo::Parameters& p)
       : friction_coefficient_(p.real("friction_coefficient")),
         cohesion_saturated_(p.real("cohesion_saturated")),
-        onset_(p.real("cohesion_onset")) {
+        onset_(p.real("cohesion_onset")),
+        release_(p.real("cohesion_release")) {
     const bool has_phi = p.given("friction_angle_effective"), has_dry = p.given("cohesion_dry");
     const bool has_a = p.given("a"), has_b = p.given("b");
     if ((has_phi || has_dry) && (has_a || has_b)) {
@@ -149,13 +147,14 @@ public:
     // undefined: the shared update rejects a NaN cohesion as inadmissible.
     const double s = in.external.empty() ? std::nan("") : in.external[0];
     const double c = std::isfinite(s) ? cohesion(s) : std::nan("");
-    return rhizo::mohr_coulomb::update(in, friction_coefficient_, c, onset_, old_state, new_state, out);
+    return rhizo::mohr_coulomb::update(in, friction_coefficient_, c, onset_, release_, old_state, new_state, out);
   }
 
 private:
   double friction_coefficient_ = 0.0;  ///< mu [-]
   double cohesion_saturated_ = 0.0;    ///< c' [Pa]
   double onset_ = 0.1;                 ///< cohesion onset ratio p_c / c [-]
+  double release_ = 0.0;               ///< cohesion release k: g_c = k c / eps_N [-]
   double a_ = 1.0;                     ///< 1 / tan(phi') [-]
   double b_ = 0.0;                     ///< 1 / (c_dry - c') [1/Pa]
 };

@@ -96,8 +96,10 @@ protected:
 
   /// onset = 0: the thesis's law, full cohesion at any contact pressure (the
   /// closed forms below); the onset ramp has its own test.
-  static std::shared_ptr<const InterfaceLaw> mohr_coulomb(double mu = kMu, double c = kC, double onset = 0.0) {
-    Parameters p;
+  static std::shared_ptr<const InterfaceLaw> mohr_coulomb(double mu = kMu, double c = kC, double onset = 0.0,
+                                                          double release = 0.0) {
+    Parameters p = defaults("mohr_coulomb");
+    p.set("cohesion_release", release);
     p.set("friction_coefficient", mu);
     p.set("cohesion", c);
     p.set("cohesion_onset", onset);
@@ -111,10 +113,14 @@ protected:
     return manager_->make_interface_law("mohr_coulomb_vilar", p);
   }
   /// The schema's values with nothing marked as given, as the host starts.
-  static Parameters vilar_defaults() {
+  static Parameters defaults(const std::string& law) {
     Parameters p;
-    for (const auto& spec : manager_->find(rhizo::PluginKind::interface_law, "mohr_coulomb_vilar")->schema.specs())
+    for (const auto& spec : manager_->find(rhizo::PluginKind::interface_law, law)->schema.specs())
       if (!spec.required) p.set(spec.name, spec.default_value, false);
+    return p;
+  }
+  static Parameters vilar_defaults() {
+    Parameters p = defaults("mohr_coulomb_vilar");
     p.set("cohesion_saturated", kCSat);
     p.set("cohesion_onset", 0.0);
     return p;
@@ -346,6 +352,56 @@ TEST_F(InterfaceLaws, CohesionOnlyInContact) {
     const InterfaceResponse again = point.step(kGap, 1.0e-6);
     EXPECT_EQ(again.status, ContactStatus::stick);
     EXPECT_REL(again.tangential_traction[0], kEpsT * 1.0e-6, kTight);
+  }
+}
+
+// Requirement: cohesion_release k (with onset 0) keeps the full cohesion at
+// every closed point and, at an opening point, an adhesive cohesion
+// c (1 - g_N / g_c) over g_c = k c / eps_N with no normal traction; the
+// point is open beyond g_c. The limit is continuous in g_N, and its slope in
+// the adhesive zone is the tangent's dt_T/dg_N = -c/g_c (central differences).
+TEST_F(InterfaceLaws, CohesionReleaseIsAnAdhesiveZoneOfOpening) {
+  const double k = 10.0, g_c = k * kC / kEpsN;  // 2e-7 m
+  const auto law = mohr_coulomb(kMu, kC, 0.0, k);
+  {
+    Point point(law, 1);  // closed, however small the pressure: full cohesion
+    const InterfaceResponse r = point.step(-1.0e-15, 1.0e-3);
+    EXPECT_EQ(r.status, ContactStatus::slip);
+    EXPECT_REL(r.tangential_traction[0], kC + kMu * kEpsN * 1.0e-15, kTight);
+  }
+  for (double f : {0.0, 0.25, 0.5, 0.9}) {
+    SCOPED_TRACE("g_N = " + std::to_string(f) + " g_c");
+    Point point(law, 1);
+    const InterfaceResponse r = point.step(f * g_c, 1.0e-3);
+    EXPECT_EQ(r.status, ContactStatus::slip);
+    EXPECT_EQ(r.normal_pressure, 0.0);
+    EXPECT_EQ(r.dpN_dgN, f == 0.0 ? -kEpsN : 0.0);
+    EXPECT_REL(r.tangential_traction[0], kC * (1.0 - f), kTight);
+    if (f > 0.0) {
+      EXPECT_REL(r.dtT_dgN[0], -kC / g_c, kTight);
+      // Central differences of t_T in g_N, from the same (virgin) old state.
+      const double h = 1.0e-3 * g_c;
+      Point plus(law, 1), minus(law, 1);
+      const double fd = (plus.step(f * g_c + h, 1.0e-3).tangential_traction[0] -
+                         minus.step(f * g_c - h, 1.0e-3).tangential_traction[0]) /
+                        (2.0 * h);
+      EXPECT_REL(fd, r.dtT_dgN[0], 1e-6);
+    }
+  }
+  {
+    Point point(law, 1);
+    const InterfaceResponse r = point.step(1.01 * g_c, 1.0e-3);
+    EXPECT_EQ(r.status, ContactStatus::open);
+    EXPECT_EQ(r.tangential_traction.norm(), 0.0);
+  }
+  {
+    // A sliding point that opens into the zone without slipping keeps its
+    // spring and is capped at the adhesive limit.
+    Point point(law, 1);
+    point.step(kGap, 1.0e-4);  // sliding at mu p_N + c
+    const InterfaceResponse r = point.step(0.5 * g_c, 0.0);
+    EXPECT_EQ(r.status, ContactStatus::slip);
+    EXPECT_REL(r.tangential_traction[0], 0.5 * kC, kTight);
   }
 }
 
