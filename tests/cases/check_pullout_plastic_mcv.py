@@ -7,7 +7,7 @@ mohr_coulomb_vilar interface at s = 20 kPa (c' = 1 kPa, phi' = 30 deg,
 c_dry = 15 kPa, mu = 0.45, thesis law):
     c(s) = c' + s / (a + b s)  (Vilar 2006),  a = 1/tan(phi'),  b = 1/(c_dry - c')
 - after gravity the interface normal force is the k0 pressure's,
-  N = K0 gamma pi D L^2 / 2 (measured 4.4e-16, asserted 1e-10);
+  N = K0 gamma pi D L^2 / 2 (measured 2.2e-16, round-off; asserted 1e-13);
 - the soil stays elastic: no plastic point in any increment (the body mean
   of the equivalent plastic strain is 0; it is >= 0 at every point);
 - at the end every point slips and P = 2 pi r L c(s) + mu N
@@ -44,7 +44,7 @@ rows = [{k: float(v) for k, v in row.items()} for row in csv.DictReader(open(os.
 cutbacks = json.load(open(os.path.join(work, "summary.json")))["cutbacks"]
 report(cutbacks == 0, f"{cutbacks} cut-backs (0)")
 err = abs(rows[0]["normal_force"] / N_k0 - 1)
-report(err < 1e-10, f"after gravity N = K0 gamma pi D L^2 / 2 = {N_k0:.6f} N: {err:.1e} (1e-10)")
+report(err < 1e-13, f"after gravity N = K0 gamma pi D L^2 / 2 = {N_k0:.6f} N: {err:.1e} (1e-13)")
 eps = max(row["eps_p"] for row in rows)
 report(eps == 0.0, f"the soil stays elastic: largest mean plastic strain {eps:.1e}")
 end = rows[-1]

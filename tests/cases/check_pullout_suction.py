@@ -16,7 +16,7 @@ confinement (pressure: constant), N = 2 pi r L p0 and P = 2 pi r L (c(s) + mu p0
    - pressure: constant: the peak against 2 pi r L (c(s) + mu p0);
      measured <= 4.6e-10, asserted 5e-9;
    - pressure: soil: after the confining step N = 2 pi r L p0 (measured
-     1e-15, asserted 1e-10); the end force against 2 pi r L c(s) + mu N
+     8.9e-16, round-off; asserted 1e-13); the end force against 2 pi r L c(s) + mu N
      (measured <= 1.1e-9, asserted 1e-8). The soil's radial stress at the
      root falls as the pull drags the soil up (N -1.7 % at s = 0 to -5.7 %
      at 200 kPa), so the peak is 1.05-1.37 % under the confined closed form:
@@ -126,7 +126,7 @@ for row in csv.DictReader(open(os.path.join(study_out, "study.csv"))):
         worst_soil = max(worst_soil, abs(end["pull_force"] / (area * cohesion(s) + mu * end["normal_force"]) - 1))
         below.append(float(row["peak_force"]) / closed - 1)
 report(worst_const < 5e-9, f"pressure constant: peak against 2 pi r L (c(s) + mu p0), worst {worst_const:.2e} (5e-9)")
-report(worst_n0 < 1e-10, f"pressure soil: N after confining against 2 pi r L p0, worst {worst_n0:.2e} (1e-10)")
+report(worst_n0 < 1e-13, f"pressure soil: N after confining against 2 pi r L p0, worst {worst_n0:.2e} (1e-13)")
 report(worst_soil < 1e-8, f"pressure soil: end force against 2 pi r L c(s) + mu N, worst {worst_soil:.2e} (1e-8)")
 print("     pressure soil: peak against the confined closed form: " + ", ".join(f"{x:+.2%}" for x in below))
 

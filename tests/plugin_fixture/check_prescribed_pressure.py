@@ -33,7 +33,7 @@ failed |= not ok
 print(("ok   " if ok else "FAIL ") + f"P = {end['pull_force']:.6f} N against 2 pi r L mu p0 = {area * mu * p0:.6f} N: "
       f"{e:.1e} (1e-7), {end['n_slip']:.0f} of {end['n_contact']:.0f} points slipping")
 e = abs(end["normal_force"] / (area * p0) - 1)
-ok = e < 1e-12
+ok = e < 1e-13  # measured 2.2e-16 (round-off)
 failed |= not ok
-print(("ok   " if ok else "FAIL ") + f"N = {end['normal_force']:.6f} N against 2 pi r L p0: {e:.1e} (1e-12)")
+print(("ok   " if ok else "FAIL ") + f"N = {end['normal_force']:.6f} N against 2 pi r L p0: {e:.1e} (1e-13)")
 sys.exit(1 if failed else 0)

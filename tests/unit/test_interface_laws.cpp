@@ -359,7 +359,8 @@ TEST_F(InterfaceLaws, CohesionOnlyInContact) {
 // every closed point and, at an opening point, an adhesive cohesion
 // c (1 - g_N / g_c) over g_c = k c / eps_N with no normal traction; the
 // point is open beyond g_c. The limit is continuous in g_N, and its slope in
-// the adhesive zone is the tangent's dt_T/dg_N = -c/g_c (central differences).
+// the adhesive zone is the tangent's dt_T/dg_N = -c/g_c (central differences,
+// to round-off: the limit is linear in g_N).
 TEST_F(InterfaceLaws, CohesionReleaseIsAnAdhesiveZoneOfOpening) {
   const double k = 10.0, g_c = k * kC / kEpsN;  // 2e-7 m
   const auto law = mohr_coulomb(kMu, kC, 0.0, k);
@@ -385,7 +386,8 @@ TEST_F(InterfaceLaws, CohesionReleaseIsAnAdhesiveZoneOfOpening) {
       const double fd = (plus.step(f * g_c + h, 1.0e-3).tangential_traction[0] -
                          minus.step(f * g_c - h, 1.0e-3).tangential_traction[0]) /
                         (2.0 * h);
-      EXPECT_REL(fd, r.dtT_dgN[0], 1e-6);
+      // The limit is linear in g_N there: measured 5.7e-14 (round-off).
+      EXPECT_REL(fd, r.dtT_dgN[0], 1e-12);
     }
   }
   {
