@@ -63,10 +63,11 @@ def s_of(t):
     return values[-1]
 
 
-t = [row["time"] for row in rows if row["time"] >= 1]
-bx.plot(t, [row["pull_force"] for row in rows if row["time"] >= 1], "o-", ms=3, color="C0", label="pull force")
-bx.plot(t, [area * c(1e3 * s_of(x)) + mu * row["normal_force"] for x, row in zip(t, [q for q in rows if q["time"] >= 1])],
-        "k--", lw=1, label="slip limit 2πrL c(s) + μN")
+rows = [row for row in rows if row["time"] >= 1]
+t = [row["time"] for row in rows]
+bx.plot(t, [row["pull_force"] for row in rows], "o-", ms=3, color="C0", label="pull force")
+bx.plot(t, [area * c(1e3 * s_of(row["time"])) + mu * row["normal_force"] for row in rows], "k--", lw=1,
+        label="slip limit 2πrL c(s) + μN")
 for x0, name in ((1, "pull"), (2, "dry, held"), (3, "wet, held"), (4, "repull")):
     bx.axvline(x0, color="0.8", lw=0.8)
     bx.text(x0 + 0.5, 0.5, name, ha="center", fontsize=8)

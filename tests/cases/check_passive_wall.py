@@ -40,21 +40,14 @@ and psi = phi (associated), k0 initial stress, E / c = 2e6.
 
 usage: check_passive_wall.py RHIZO CASE_DIR WORK
 """
-import csv, math, os, shutil, subprocess, sys
+import math, os, shutil, sys
+
+from checks import finish, history, report, run_quiet
 
 rhizo, case_dir, work = sys.argv[1:4]
 shutil.rmtree(work, ignore_errors=True)
 
 gamma, H, c, K0 = 2000 * 9.81, 1.0, 5.0e3, 0.5
-failed = False
-
-
-def report(ok, text):
-    global failed
-    failed |= not ok
-    print(("ok   " if ok else "FAIL ") + text)
-
-
 def rankine(phi_deg):
     Kp = math.tan(math.radians(45 + phi_deg / 2)) ** 2
     return Kp * gamma * H**2 / 2 + 2 * c * math.sqrt(Kp) * H
@@ -65,15 +58,14 @@ def run(case, name, phi):
     cmd = [rhizo, "run", os.path.join(case_dir, case), "--out", out,
            "--set", f"bodies.soil.material.friction_angle={phi}",
            "--set", f"bodies.soil.material.dilatancy_angle={phi}"]
-    subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL)
-    rows = list(csv.DictReader(open(os.path.join(out, "history.csv"))))
+    run_quiet(cmd)
+    rows = history(out)
     return [float(r["wall_ux"]) for r in rows], [float(r["force"]) for r in rows]
 
 
 def run_rough():
     out = os.path.join(work, "rough")
-    subprocess.run([rhizo, "run", os.path.join(case_dir, "rough.yaml"), "--out", out], check=True,
-                   stdout=subprocess.DEVNULL)
+    run_quiet([rhizo, "run", os.path.join(case_dir, "rough.yaml"), "--out", out])
     return out
 
 
@@ -106,7 +98,7 @@ report(0 < e < 0.05, f"embedded, phi = 30: plateau {tail[-1]:.1f} N/m against Ra
 flat = (max(tail) - min(tail)) / P
 report(flat < 1.5e-3, f"embedded, phi = 30: the last quarter of the push is a plateau (spread {flat:.1e} of P_p, < 1.5e-3)")
 q = 1.0e4
-rows = list(csv.DictReader(open(os.path.join(run_rough(), "history.csv"))))
+rows = history(run_rough())
 phi = d_wall = math.radians(30)
 theta2 = math.asin(math.sin(d_wall) / math.sin(phi)) + d_wall
 K_pq = (math.cos(d_wall) * (math.cos(d_wall) + math.sqrt(max(0.0, math.sin(phi) ** 2 - math.sin(d_wall) ** 2)))
@@ -118,4 +110,4 @@ report(0 < e < 0.05, f"rough, phi = delta = 30: normal thrust {float(rows[-1]['f
        f"{P_n:.1f} (K_pq = {K_pq:.4f}; {e:+.2%}, bar 5 %)")
 print(f"     rough: shear on the wall {-float(rows[-1]['shear']):.1f} N/m against {T:.1f} "
       f"({-float(rows[-1]['shear']) / T - 1:+.2%}, reported)")
-sys.exit(1 if failed else 0)
+finish()

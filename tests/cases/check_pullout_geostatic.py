@@ -25,7 +25,9 @@ stress, so it grows with depth.
 
 usage: check_pullout_geostatic.py RHIZO CASE_DIR WORK [MPIEXEC]
 """
-import csv, math, os, shutil, subprocess, sys
+import csv, math, os, shutil, sys
+
+from checks import finish, report, run_quiet
 
 import h5py
 import numpy as np
@@ -46,17 +48,8 @@ def run(case, name, ranks=1):
     cmd = [rhizo, "run", os.path.join(case_dir, case), "--out", out]
     if ranks > 1:
         cmd = [mpiexec, "--allow-run-as-root", "--oversubscribe", "-np", str(ranks), "-x", "OPENBLAS_NUM_THREADS=1"] + cmd
-    subprocess.run(cmd, check=True, stderr=subprocess.DEVNULL, stdout=subprocess.DEVNULL)
+    run_quiet(cmd)
     return out, list(csv.DictReader(open(os.path.join(out, "history.csv"))))
-
-
-failed = False
-
-
-def report(ok, text):
-    global failed
-    failed |= not ok
-    print(("ok   " if ok else "FAIL ") + text)
 
 
 out_le, le = run("line_element.yaml", "line_element")
@@ -81,4 +74,4 @@ report(shaft.sum() > 35 and dev <= 2e-3,
 peak_m = max(float(r["pull_force"]) for r in meshed)
 d = peak_m / peak_le - 1
 report(abs(d) <= 0.02, f"meshed (nts_stabilised) peak {peak_m:.6g} N against line_element {peak_le:.6g} N ({100 * d:+.2f} %)")
-sys.exit(1 if failed else 0)
+finish()

@@ -19,28 +19,19 @@ c_dry = 15 kPa, mu = 0.45, thesis law):
 
 usage: check_pullout_plastic_mcv.py RHIZO CASE WORK
 """
-import csv, json, math, os, shutil, subprocess, sys
+import json, math, os, shutil, sys
+
+from checks import finish, history, report, run_quiet
 
 rhizo, case, work = sys.argv[1:4]
 shutil.rmtree(work, ignore_errors=True)
-done = subprocess.run([rhizo, "run", case, "--out", work], stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
-if done.returncode != 0:
-    sys.exit(f"FAIL rhizo run {case}: exit status {done.returncode}\n{done.stderr[-3000:]}")
+run_quiet([rhizo, "run", case, "--out", work])
 
 r, L, mu, K0, gamma = 1.0e-3, 0.1, 0.45, 0.5, 1800 * 9.81
 a, b = 1 / math.tan(math.radians(30)), 1 / (1.5e4 - 1.0e3)
 c = 1.0e3 + 2.0e4 / (a + b * 2.0e4)
 N_k0 = K0 * gamma * math.pi * 2 * r * L**2 / 2
-failed = False
-
-
-def report(ok, text):
-    global failed
-    failed |= not ok
-    print(("ok   " if ok else "FAIL ") + text)
-
-
-rows = [{k: float(v) for k, v in row.items()} for row in csv.DictReader(open(os.path.join(work, "history.csv")))]
+rows = history(work)
 cutbacks = json.load(open(os.path.join(work, "summary.json")))["cutbacks"]
 report(cutbacks == 0, f"{cutbacks} cut-backs (0)")
 err = abs(rows[0]["normal_force"] / N_k0 - 1)
@@ -53,4 +44,4 @@ report(end["n_slip"] == 61 and err < 1e-8,
        f"end: all 61 points slip, P = {end['pull_force']:.6f} N against 2 pi r L c(s) + mu N: {err:.1e} (1e-8)")
 closed = 2 * math.pi * r * L * c + mu * N_k0
 print(f"     against the k0 closed form {closed:.6f} N: {end['pull_force'] / closed - 1:+.2%}")
-sys.exit(1 if failed else 0)
+finish()

@@ -54,7 +54,9 @@ confinement (pressure: constant), N = 2 pi r L p0 and P = 2 pi r L (c(s) + mu p0
 
 usage: check_pullout_suction.py RHIZO CASE_DIR STUDY_FILE WORK
 """
-import csv, json, math, os, shutil, subprocess, sys
+import csv, json, math, os, shutil, sys
+
+from checks import finish, history, report, run_quiet
 
 rhizo, case_dir, study_file, work = sys.argv[1:5]
 shutil.rmtree(work, ignore_errors=True)
@@ -64,28 +66,9 @@ c_sat, phi_eff, c_dry = 1.0e3, 30.0, 1.5e4
 a, b = 1 / math.tan(math.radians(phi_eff)), 1 / (c_dry - c_sat)
 area = 2 * math.pi * r * L
 n_points = 51
-failed = False
-
-
-def report(ok, text):
-    global failed
-    failed |= not ok
-    print(("ok   " if ok else "FAIL ") + text)
-
-
 def cohesion(s):
     s = max(s, 0.0)
     return c_sat + s / (a + b * s)
-
-
-def rows_of(out):
-    return [{k: float(v) for k, v in row.items()} for row in csv.DictReader(open(os.path.join(out, "history.csv")))]
-
-
-def quiet(cmd):
-    done = subprocess.run(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
-    if done.returncode != 0:
-        sys.exit(f"FAIL {' '.join(cmd)}: exit status {done.returncode}\n{done.stderr[-3000:]}")
 
 
 def run(case, name, *sets):
@@ -93,7 +76,7 @@ def run(case, name, *sets):
     cmd = [rhizo, "run", os.path.join(case_dir, case), "--out", out]
     for s in sets:
         cmd += ["--set", s]
-    quiet(cmd)
+    run_quiet(cmd)
     return out
 
 
@@ -108,7 +91,7 @@ def interp(t, ts, vs):
 
 # 1. the study: peak force against suction
 study_out = os.path.join(work, "study")
-quiet([rhizo, "study", study_file, "--out", study_out])
+run_quiet([rhizo, "study", study_file, "--out", study_out])
 suctions = {"s0": 0.0, "s25k": 2.5e4, "s50k": 5.0e4, "s100k": 1.0e5, "s150k": 1.5e5, "s200k": 2.0e5}
 worst_const = worst_soil = worst_n0 = 0.0
 below = []
@@ -116,7 +99,7 @@ for row in csv.DictReader(open(os.path.join(study_out, "study.csv"))):
     s = suctions[row["suction"].strip('"')]
     report(row["status"] == "completed" and int(row["cutbacks"]) == 0,
            f"{row['variant']}: {row['status']}, {row['cutbacks']} cut-backs")
-    hist = rows_of(os.path.join(study_out, row["directory"]))
+    hist = history(os.path.join(study_out, row["directory"]))
     closed = area * (cohesion(s) + mu * p0)
     if row["pressure"].strip('"') == "constant":
         worst_const = max(worst_const, abs(float(row["peak_force"]) / closed - 1))
@@ -131,7 +114,7 @@ report(worst_soil < 1e-8, f"pressure soil: end force against 2 pi r L c(s) + mu 
 print("     pressure soil: peak against the confined closed form: " + ", ".join(f"{x:+.2%}" for x in below))
 
 # 2. wet-dry history
-hist = rows_of(run("wet_dry.yaml", "wet_dry"))
+hist = history(run("wet_dry.yaml", "wet_dry"))
 table_t, table_s = [1, 2, 3, 4, 5], [5.0e4, 5.0e4, 2.0e5, 0.0, 5.0e4]
 at = {round(h["time"], 6): h for h in hist}
 P2 = at[2.0]["pull_force"]
@@ -180,7 +163,7 @@ report(len(slip_wd) == len(slip_mono) and diff < 5e-4,
 gw, y_w, L_wt = 9810.0, -0.3, 0.5
 s_top = gw * (0 - y_w)
 int_c = c_sat * L_wt + (s_top / b - a / b**2 * math.log(1 + b * s_top / a)) / gw
-end = rows_of(run("water_table.yaml", "water_table"))[-1]
+end = history(run("water_table.yaml", "water_table"))[-1]
 err = abs(end["pull_force"] / (2 * math.pi * r * int_c + mu * end["normal_force"]) - 1)
 report(end["n_slip"] == 101 and err < 1e-5,
        f"water table: P = {end['pull_force']:.6f} N against 2 pi r int c dy + mu N, {err:.1e} (1e-5)")
@@ -199,6 +182,6 @@ shaft = [p[i] / (p0 * lame) - 1 for i in range(len(z)) if -0.08 <= z[i] <= -0.01
 worst = max(abs(x) for x in shaft)
 report(len(shaft) > 20 and worst < 2e-3, f"meshed: shaft pressure after confining against p0 x Lame {lame:.6f}, "
        f"worst {worst:.1e} (2e-3)")
-end_m, end_le = rows_of(out)[-1]["pull_force"], at[2.0]["pull_force"]
+end_m, end_le = history(out)[-1]["pull_force"], at[2.0]["pull_force"]
 print(f"     meshed: end force {end_m:.6f} N against the line element's {end_le:.6f} N ({end_m / end_le - 1:+.2%})")
-sys.exit(1 if failed else 0)
+finish()

@@ -1,0 +1,31 @@
+"""Shared helpers of the case checks (tests/cases/check_*.py, run as
+`python3 check_X.py ...`, so this folder is on the import path): one verdict
+line per check and the exit status, a quiet rhizo run that stops the check
+with rhizo's stderr when it fails, and a run's history as numbers."""
+import csv, os, subprocess, sys
+
+failed = False
+
+
+def report(ok, text):
+    """Prints 'ok   text' or 'FAIL text'; a FAIL makes finish() exit 1."""
+    global failed
+    failed |= not ok
+    print(("ok   " if ok else "FAIL ") + text)
+
+
+def finish():
+    sys.exit(1 if failed else 0)
+
+
+def run_quiet(cmd):
+    """Runs cmd with its output hidden; on a non-zero exit the check stops, with the command's stderr."""
+    done = subprocess.run(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+    if done.returncode != 0:
+        sys.exit(f"FAIL {' '.join(cmd)}: exit status {done.returncode}\n{done.stderr[-3000:]}")
+
+
+def history(out):
+    """The rows of OUT/history.csv, every column as a float."""
+    with open(os.path.join(out, "history.csv")) as f:
+        return [{k: float(v) for k, v in row.items()} for row in csv.DictReader(f)]
