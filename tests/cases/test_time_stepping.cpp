@@ -12,6 +12,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
+#include <vector>
 
 #include "CaseRunner.h"
 
@@ -70,6 +72,25 @@ TEST(TimeStepping, ADisplacementDrivenStopIsNotReportedAsACollapse) {
   EXPECT_NE(r.report.message.find("did not converge at t = 2.25"), std::string::npos) << r.report.message;
 }
 
+// Runs `input` with `overrides` and solver.time_step.error_tolerance =
+// `tolerance`, expects it to complete in `increments` increments, and returns
+// how often the log warns that dt is held at dt_min above the tolerance.
+int warnings_at_dt_min(const std::string& input, std::vector<std::string> overrides, const std::string& tolerance,
+                       int increments) {
+  overrides.push_back("solver.time_step.error_tolerance=" + tolerance);
+  ::testing::internal::CaptureStderr();
+  const CaseResult r = run_case(std::string(RHIZO_CASE_INPUTS) + "/" + input + ".yaml", overrides,
+                                std::string(RHIZO_CASE_OUT) + "/time_stepping_error_at_dt_min_" + input + "_" + tolerance);
+  const std::string log = ::testing::internal::GetCapturedStderr();
+  EXPECT_EQ(r.report.status, RunStatus::completed) << r.report.message;
+  EXPECT_EQ(r.report.increments, increments);
+  int warnings = 0;
+  for (std::size_t at = log.find("above solver.time_step.error_tolerance"); at != std::string::npos;
+       at = log.find("above solver.time_step.error_tolerance", at + 1))
+    ++warnings;
+  return warnings;
+}
+
 // Requirement: error-controlled steps (solver.time_step.error_tolerance,
 // docs/theory/loads_and_solution.md) never shorten dt below dt_min; an
 // increment held there above the tolerance is accepted, and the log says so
@@ -79,24 +100,25 @@ TEST(TimeStepping, ADisplacementDrivenStopIsNotReportedAsACollapse) {
 // extrapolate) is far above a tolerance of 1e-6, so the run completes its
 // 100 increments and warns once; with a tolerance of 1 it does not warn.
 TEST(TimeStepping, ErrorControlHeldAtDtMinWarnsOncePerStep) {
-  const auto run = [](const std::string& tolerance) {
-    ::testing::internal::CaptureStderr();
-    const CaseResult r = run_case(std::string(RHIZO_CASE_INPUTS) + "/mcdp_drained.yaml",
-                                  {"bodies.soil.material.integration=implex",
-                                   "solver.time_step.error_tolerance=" + tolerance, "steps.0.dt_min=0.01",
-                                   "steps.0.dt_max=0.01"},
-                                  std::string(RHIZO_CASE_OUT) + "/time_stepping_error_at_dt_min_" + tolerance);
-    const std::string log = ::testing::internal::GetCapturedStderr();
-    EXPECT_EQ(r.report.status, RunStatus::completed) << r.report.message;
-    EXPECT_EQ(r.report.increments, 100);
-    int warnings = 0;
-    for (std::size_t at = log.find("above solver.time_step.error_tolerance"); at != std::string::npos;
-         at = log.find("above solver.time_step.error_tolerance", at + 1))
-      ++warnings;
-    return warnings;
-  };
-  EXPECT_EQ(run("1e-06"), 1);
-  EXPECT_EQ(run("1"), 0);
+  const std::vector<std::string> implex{"bodies.soil.material.integration=implex", "steps.0.dt_min=0.01",
+                                        "steps.0.dt_max=0.01"};
+  EXPECT_EQ(warnings_at_dt_min("mcdp_drained", implex, "1e-06", 100), 1);
+  EXPECT_EQ(warnings_at_dt_min("mcdp_drained", implex, "1", 100), 0);
+}
+
+// Requirement: the error control also reads interface laws integrated by
+// IMPL-EX (InterfaceResponse::explicit_error): the 3-D line-element pull-out
+// in its rigid box, the soil linear elastic (it reports no error), the
+// Mohr-Coulomb interface `integration: implex`, dt = dt_min = dt_max = 0.02.
+// The slip front runs along the root, and each point's first slip increment
+// carries the whole return as its error, far above 1e-6: the log warns once.
+// With a tolerance of 1 it does not warn. Were the interface not read, the
+// measure would be 0 and neither run would warn.
+TEST(TimeStepping, ErrorControlReadsTheInterfaceLaw) {
+  const std::vector<std::string> implex{"interfaces.root_soil.law.integration=implex", "steps.0.dt_min=0.02",
+                                        "steps.0.dt_max=0.02"};
+  EXPECT_EQ(warnings_at_dt_min("pullout_line_element_3d", implex, "1e-06", 50), 1);
+  EXPECT_EQ(warnings_at_dt_min("pullout_line_element_3d", implex, "1", 50), 0);
 }
 
 }  // namespace

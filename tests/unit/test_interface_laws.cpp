@@ -190,7 +190,10 @@ private:
 // (equal slip increments) the correction repeats, so from the second slip
 // step on the explicit traction is the limit mu p_N + c itself; in the first
 // it is the trial traction (no correction yet), and on unloading it lags by
-// one correction.
+// one correction. The reported explicit error (InterfaceResponse::
+// explicit_error, read by solver.time_step.error_tolerance) is the distance
+// to the implicit traction, exactly 0 while the point sticks with no
+// correction to extrapolate; the implicit law reports none.
 TEST_F(InterfaceLaws, ImplexTractionIsTheTrialMinusTheLastSlipCorrection) {
   Parameters p = defaults("mohr_coulomb");
   p.set("friction_coefficient", kMu);
@@ -228,11 +231,20 @@ TEST_F(InterfaceLaws, ImplexTractionIsTheTrialMinusTheLastSlipCorrection) {
       if (k >= 7 && k <= 8) {  // steady sliding: the correction of the step before is this one's
         EXPECT_LE((r.tangential_traction - ref.tangential_traction).norm(), kTight * kT);
       }
+      EXPECT_LE(std::abs(r.explicit_error - (r.tangential_traction - ref.tangential_traction).norm()), kTight * kT);
+      EXPECT_EQ(ref.explicit_error, 0.0);
+      if (ref.status == ContactStatus::stick && correction.norm() == 0.0) {
+        EXPECT_EQ(r.explicit_error, 0.0);
+      }
+      if (k == 9) {
+        EXPECT_GT(r.explicit_error, 0.1 * kT) << "unloading lags by one correction";
+      }
       correction = t_trial - ref.tangential_traction;
     }
     const InterfaceResponse open = point.step(1.0e-6, du * dir);
     EXPECT_EQ(open.status, ContactStatus::open);
     EXPECT_EQ(open.tangential_traction.norm(), 0.0);
+    EXPECT_EQ(open.explicit_error, 0.0);
     // mohr_coulomb_vilar shares the scheme: its implex state has the same two extra entries.
     EXPECT_EQ(manager_->make_interface_law("mohr_coulomb_vilar", pv)->state_variables().size(),
               implex_law->state_variables().size());

@@ -360,6 +360,7 @@ Status ContactInterface::evaluate_point(const Sweep& sweep, int p, Workspace& ws
   if (law_active) {
     res.pressure = r.normal_pressure;
     res.traction = r.tangential_traction;
+    res.explicit_error = r.explicit_error;
     for (int a = 0; a < kin.n_tangential; ++a) res.traction_vector += r.tangential_traction[a] * kin.tangent[static_cast<std::size_t>(a)];
   }
   buffer_block(pp, r, law_active, ws);

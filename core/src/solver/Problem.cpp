@@ -1,5 +1,6 @@
 #include "rhizo/solver/Problem.h"
 
+#include <cstdlib>
 #include <algorithm>
 #include <array>
 #include <chrono>
@@ -648,18 +649,35 @@ LinearSolveReport Problem::solve(std::vector<double>& du, double forcing) {
 }
 
 double Problem::explicit_error() const {
-  std::vector<double> sums(2, 0.0);  // sum V e^2, sum V |sigma|^2
+  // Pairs (sum w e^2, sum w |s|^2): the solids (w = V, s = sigma) over the
+  // points with e != 0, then each interface (w = A, s = (p_N, t_T)) over its
+  // closed points (Problem.h says why the two differ).
+  std::vector<double> sums(2 * (1 + interfaces_.size()), 0.0);
   for (const auto& s : stores_)
     for (std::size_t p = 0; p < s.explicit_error.size(); ++p) {
-      if (s.explicit_error[p] == 0.0) continue;  // elastic in this step and the last: exact
+      if (s.explicit_error[p] == 0.0) continue;
       sums[0] += s.volume[p] * s.explicit_error[p] * s.explicit_error[p];
       sums[1] += s.volume[p] * s.cauchy[p].squaredNorm();
     }
+  for (std::size_t i = 0; i < interfaces_.size(); ++i) {
+    const ContactInterface& ci = *interfaces_[i];
+    for (int p = 0; p < ci.n_points(); ++p) {
+      const ContactPointResult& r = ci.results()[static_cast<std::size_t>(p)];
+      if (!ci.owns(p) || r.status == ContactStatus::open) continue;
+      sums[2 * i + 2] += r.area * r.explicit_error * r.explicit_error;
+      sums[2 * i + 3] += r.area * (r.pressure * r.pressure + r.traction.squaredNorm());
+    }
+  }
   comm_.sum_in_place(sums);
-  // A non-finite error (a model's NaN) must not switch the control off: it
+  // The largest relative error of the solids and of each interface. A
+  // non-finite error (a model's NaN) must not switch the control off: it
   // shortens the step as much as the rule allows.
-  if (!std::isfinite(sums[0]) || !std::isfinite(sums[1])) return std::numeric_limits<double>::infinity();
-  return sums[0] > 0.0 && sums[1] > 0.0 ? std::sqrt(sums[0] / sums[1]) : 0.0;
+  double e = 0.0;
+  for (std::size_t k = 0; k < sums.size(); k += 2) {
+    if (!std::isfinite(sums[k]) || !std::isfinite(sums[k + 1])) return std::numeric_limits<double>::infinity();
+    if (sums[k] > 0.0 && sums[k + 1] > 0.0) e = std::max(e, std::sqrt(sums[k] / sums[k + 1]));
+  }
+  return e;
 }
 
 void Problem::commit() {

@@ -135,10 +135,11 @@ const ParameterSchema& time_step_schema() {
                   "new time, u0 = u_n + (dt / dt_n)(u_n - u_n-1) (as Abaqus/Standard); none starts from u_n, the "
                   "last converged state")
           .optional("error_tolerance", 0.0,
-                    "for materials integrated explicitly (mc_dp integration: implex): after a converged "
-                    "increment dt is also limited to 0.9 tol / e times the increment's (shortened at most "
-                    "fivefold per increment, never below dt_min), e the volume-weighted RMS of the explicit "
-                    "stress error relative to the stress, over the points that report an error; 0: off "
+                    "for materials and interface laws integrated explicitly (integration: implex): after a "
+                    "converged increment dt is also limited to 0.9 tol / e times the increment's (shortened at "
+                    "most fivefold per increment, never below dt_min), e the largest of the solids' "
+                    "volume-weighted and each interface's area-weighted RMS explicit error relative to the "
+                    "stress or traction, over the points that report an error; 0: off "
                     "(docs/theory/loads_and_solution.md, \"Error-controlled steps\")",
                     Range::at_least(0.0), "-");
   return schema;

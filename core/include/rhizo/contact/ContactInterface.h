@@ -62,6 +62,7 @@ struct ContactPointResult {
   double area = 0.0;            ///< [m2]
   ContactStatus status = ContactStatus::open;
   int facet = -1;               ///< master facet of the pairing, -1 unpaired
+  double explicit_error = 0.0;  ///< InterfaceResponse::explicit_error [Pa]
 };
 
 class ContactInterface {

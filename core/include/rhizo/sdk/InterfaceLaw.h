@@ -71,6 +71,16 @@ struct InterfaceResponse {
   Vec2 dtT_dgN = Vec2::Zero();                  ///< dt_T / dg_N (through the slip limit)
   Mat2 dtT_dgT = Mat2::Zero();                  ///< dt_T / d(dg_T)
   ContactStatus status = ContactStatus::open;
+  /// For a law that integrates explicitly in time (IMPL-EX,
+  /// rhizo/sdk/Implex.h): the norm of the difference between the traction
+  /// it returns and the implicit return's of the same update [Pa]; 0 for an
+  /// implicit law. With solver.time_step.error_tolerance the host keeps the
+  /// area-weighted RMS of this over the interface's closed points, relative
+  /// to that of their traction (p_N, t_T), near the tolerance, beside
+  /// MaterialOutput::explicit_error (docs/theory/loads_and_solution.md,
+  /// "Error-controlled steps"). Form it from the slip corrections, so that
+  /// it is exactly 0 at a point that sticks in this step and the last.
+  double explicit_error = 0.0;
 };
 
 class InterfaceLaw {

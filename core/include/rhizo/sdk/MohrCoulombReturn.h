@@ -173,7 +173,8 @@ inline std::vector<StateVariable> with_implex_state(std::vector<StateVariable> v
 /// with dt~/d(dg_T) = eps_T I and dt~/dg_N = 0: the slip correction of the
 /// last step, extrapolated. The state keeps the return's traction, slip and
 /// status, and this step's correction. An open point stays open (zero
-/// traction, zero correction).
+/// traction, zero correction). The explicit error is |t~ - t_T| =
+/// |c_{n+1} - rho c_n| (InterfaceResponse::explicit_error).
 inline void implex(const InterfacePointInput& in, ConstStateView old_state, StateView new_state,
                    InterfaceResponse& out) {
   const auto at = [](int i) { return static_cast<std::size_t>(i); };
@@ -186,10 +187,13 @@ inline void implex(const InterfacePointInput& in, ConstStateView old_state, Stat
   const Vec2 dg = n == 1 ? Vec2(in.slip_increment[0], 0.0) : in.slip_increment;
   const Vec2 t_trial = t_old + in.tangential_penalty * dg;
   const Vec2 correction = t_trial - out.tangential_traction;
+  const Vec2 correction_old(old_state[at(kImplexCorrection)], n == 1 ? 0.0 : old_state[at(kImplexCorrection + 1)]);
   new_state[at(kImplexCorrection)] = correction[0];
   new_state[at(kImplexCorrection + 1)] = correction[1];
-  out.tangential_traction =
-      t_trial - rho * Vec2(old_state[at(kImplexCorrection)], n == 1 ? 0.0 : old_state[at(kImplexCorrection + 1)]);
+  out.tangential_traction = t_trial - rho * correction_old;
+  // |t~ - t_T| = |c_{n+1} - rho c_n|: exactly 0 at a point that sticks in
+  // this step and the last (InterfaceResponse::explicit_error).
+  out.explicit_error = (correction - rho * correction_old).norm();
   out.dtT_dgN.setZero();
   out.dtT_dgT.setZero();
   for (int i = 0; i < n; ++i) out.dtT_dgT(i, i) = in.tangential_penalty;

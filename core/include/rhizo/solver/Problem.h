@@ -140,13 +140,18 @@ public:
   /// are not zero is still finding its active set.
   long long regime_changes() const { return regime_changes_; }
 
-  /// The relative error of the materials' explicit time integration at the
-  /// last assembly: sqrt(sum V e^2 / sum V |sigma|^2) over the points of
-  /// every rank with e > 0, e = MaterialOutput::explicit_error, |sigma| the
-  /// Frobenius norm of its Cauchy stress. Points with e = 0 (elastic in
-  /// this step and the last, or integrated implicitly) are left out, so that
-  /// the measure does not fall as the elastic region grows. 0 if there are
-  /// none; +infinity if a reported error is not finite.
+  /// The relative error of the explicit time integration at the last
+  /// assembly, the largest of:
+  /// - the solids': sqrt(sum V e^2 / sum V |sigma|^2) over the points with
+  ///   e = MaterialOutput::explicit_error > 0 (points elastic in this step
+  ///   and the last, or integrated implicitly, have e = 0 and are left out,
+  ///   so that the measure does not fall as the elastic region grows);
+  /// - each interface's: sqrt(sum A e^2 / sum A (p_N^2 + |t_T|^2)) over its
+  ///   closed points, e = InterfaceResponse::explicit_error (all of them: at
+  ///   a point with no slip capacity, p_N = c = 0, the return's traction is
+  ///   0, so over the erring points alone the measure would be 1 whatever dt).
+  /// Sums over all ranks' points; 0 if no point reports an error; +infinity
+  /// if a reported error is not finite.
   /// Collective (every rank must call it).
   double explicit_error() const;
   /// An interface history quantity at the trial state (collective).
