@@ -9,9 +9,9 @@
 # The soil mesh, 8 x 8 x 16 hex8 cells (4,524 DOFs), is the case's small
 # size: the pull completes in 12 s on one core without a cut-back. Finer
 # meshes are harder (README: 10 x 10 x 20 takes 20 cut-backs, 12 x 12 x 24
-# stops at 3.3 mm; with IMPL-EX in the soil and at the interface and
-# solver.time_step.error_tolerance: 0.01 both complete without a cut-back,
-# their forces 4-8 % high).
+# stops at 3.3 mm; with IMPL-EX in the soil and
+# solver.time_step.error_tolerance: 0.01 the 10 x 10 x 20 mesh completes with
+# 2 cut-backs, its force 2-4 % high).
 #
 #   rhizo run cases/root_system_3d/geostatic.yaml
 #   rhizo run cases/root_system_3d/geostatic.yaml --set 'mesh.generate.0.cells=[10, 10, 20]'
