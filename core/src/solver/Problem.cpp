@@ -1,6 +1,5 @@
 #include "rhizo/solver/Problem.h"
 
-#include <cstdlib>
 #include <algorithm>
 #include <array>
 #include <chrono>

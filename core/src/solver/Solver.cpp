@@ -427,10 +427,11 @@ RunReport Solver::run(const Observer& on_increment, const StateObserver& on_stat
       double factor = 1.0;
       if (2 * iterations <= target) factor = model.time_step.growth * model.time_step.growth;
       else if (iterations <= target) factor = model.time_step.growth;
-      // Error control of explicit material integration (IMPL-EX is first
-      // order: its error grows as dt): dt <- 0.9 (tol / e) dt, shortened at
-      // most fivefold per increment, never above what Newton allows and never below
-      // dt_min (docs/theory/loads_and_solution.md, "Error-controlled steps").
+      // Error control of explicit integration in materials and interface
+      // laws (IMPL-EX is first order: its error grows as dt): dt <- 0.9
+      // (tol / e) dt, shortened at most fivefold per increment, never above
+      // what Newton allows and never below dt_min
+      // (docs/theory/loads_and_solution.md, "Error-controlled steps").
       if (explicit_error > 0.0) {
         factor = std::min(factor, std::max(0.2, 0.9 * model.time_step.error_tolerance / explicit_error));
         factor = std::max(factor, step.dt_min / dt_try);

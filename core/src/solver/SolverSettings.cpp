@@ -139,7 +139,8 @@ const ParameterSchema& time_step_schema() {
                     "converged increment dt is also limited to 0.9 tol / e times the increment's (shortened at "
                     "most fivefold per increment, never below dt_min), e the largest of the solids' "
                     "volume-weighted and each interface's area-weighted RMS explicit error relative to the "
-                    "stress or traction, over the points that report an error; 0: off "
+                    "stress or traction (the solids' over the points that report an error, each interface's over "
+                    "its closed points); 0: off "
                     "(docs/theory/loads_and_solution.md, \"Error-controlled steps\")",
                     Range::at_least(0.0), "-");
   return schema;
